@@ -1,0 +1,244 @@
+"""Seeded, perturbed BridgeWalk-v0 episodes at fixed compliances, for any controller.
+
+The evaluation behind ``evaluate.py`` and the training callbacks. A *controller* is
+anything with SB3's ``predict(obs, deterministic=True) -> (actions, state)`` on a batch
+of raw observations: :class:`~agents.baseline.BaselinePolicy` (zero residual) or a
+trained model wrapped in :class:`LearnedController` (which applies the model's saved
+``VecNormalize`` observation statistics).
+
+Episodes run on the env's engine (:class:`bridgewalk_env.envs.batch.WalkerBatch`, the
+same compiled step as ``gym.make("BridgeWalk-v0")``), many at once, each stepped only
+until it ends. Episode ``(c, s)`` is exactly the episode of
+``env.reset(seed=s, options={"compliance": c})``: the same draw from the env's
+generator gives the same start perturbation.
+
+Per episode: success (crossing completed), fall, control steps, distance, peak vertical
+midspan deck acceleration (modes up to ``band_limit``; finite difference of the modal
+velocity over one control step) and Hof's margin of stability at every heel strike.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any, Iterable, Protocol, Sequence
+
+import numpy as np
+from gymnasium.utils import seeding
+
+from bridgewalk_env.analysis import serviceability
+from bridgewalk_env.envs import vector_kernel as VK
+from bridgewalk_env.envs.batch import WalkerBatch, draw_episode, nominal_bridge
+from bridgewalk_env.envs.config import load_env_config
+from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
+
+__all__ = ["Controller", "LearnedController", "EpisodeResult", "run_episodes", "success_rate",
+           "summarise_compliance"]
+
+
+class Controller(Protocol):
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]: ...
+
+
+class LearnedController:
+    """A trained SB3 model and its ``VecNormalize`` statistics as a controller on raw observations.
+
+    Parameters
+    ----------
+    model : stable_baselines3 BaseAlgorithm
+    obs_rms : RunningMeanStd or None
+        Observation statistics (``VecNormalize.obs_rms``); None if the model was
+        trained without observation normalisation.
+    clip_obs, epsilon : float
+        ``VecNormalize``'s clipping and epsilon.
+    name : str
+    """
+
+    def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8, name: str = "learned"):
+        self.model = model
+        self.obs_rms = obs_rms
+        self.clip_obs = float(clip_obs)
+        self.epsilon = float(epsilon)
+        self.name = name
+
+    def normalize(self, obs: np.ndarray) -> np.ndarray:
+        if self.obs_rms is None:
+            return obs
+        z = (obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon)
+        return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
+        return self.model.predict(self.normalize(np.asarray(observation)), state, episode_start, deterministic)
+
+
+@dataclass
+class EpisodeResult:
+    """One evaluated episode."""
+
+    compliance: float
+    first_frequency: float
+    seed: int
+    success: bool
+    fell: bool
+    steps: int
+    distance: float
+    """Torso advance from the start, m."""
+    peak_deck_acceleration: float
+    """Peak |vertical acceleration| at midspan, m/s² (modes ≤ band_limit)."""
+    mos: list[float]
+    """Hof's margin of stability at each heel strike, m."""
+    mean_abs_action: float
+    """Mean |normalised residual| over the episode (0 for the baseline)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _episode_seeds(seed: int, n: int) -> list[int]:
+    return [int(seed) + k for k in range(int(n))]
+
+
+def run_episodes(controller: Controller, compliances: Sequence[float], n_episodes: int, seed: int = 10_000,
+                 env_kwargs: dict[str, Any] | None = None, max_episode_steps: int = MAX_EPISODE_STEPS,
+                 band_limit: float = 15.0, with_mos: bool = True) -> list[EpisodeResult]:
+    """``n_episodes`` seeded episodes at each compliance, all walkers advanced together.
+
+    Parameters
+    ----------
+    controller : Controller
+    compliances : sequence of float
+        Bridge compliances c (> 0).
+    n_episodes : int
+        Episodes per compliance, with env seeds ``seed, seed + 1, …`` (the same seeds at
+        every compliance: common random numbers make the success curve smoother).
+    seed : int
+        First episode seed. Training uses the seeds from ``--seed`` upwards; keep
+        evaluation seeds apart (default 10 000: held out).
+    env_kwargs : dict, optional
+        Env config overrides (as for ``gym.make("BridgeWalk-v0", **env_kwargs)``).
+    max_episode_steps : int
+        Time limit (control steps); a timed-out episode is not a success.
+    band_limit : float
+        Deck modes up to this frequency (Hz) enter the acceleration.
+    with_mos : bool
+        Compute Hof's margin of stability per heel strike (needs the trajectories).
+
+    Returns
+    -------
+    list of EpisodeResult
+        Ordered by compliance, then seed.
+    """
+    compliances = [float(c) for c in compliances]
+    if int(n_episodes) != n_episodes or n_episodes < 1:
+        raise ValueError(f"n_episodes must be a positive integer, got {n_episodes!r}")
+    if not compliances:
+        raise ValueError("compliances must not be empty")
+    config = load_env_config(None, **(env_kwargs or {}))
+    seeds = _episode_seeds(seed, n_episodes)
+    pairs = [(c, s) for c in compliances for s in seeds]
+    n = len(pairs)
+    batch = WalkerBatch(n, config)
+    bridge = nominal_bridge()
+    for i, (c, s) in enumerate(pairs):
+        rng, _ = seeding.np_random(s)
+        comp, sim_seed = draw_episode(rng, config, {"compliance": c})
+        batch.start(i, comp, sim_seed)
+    active = np.ones(n, dtype=bool)
+    batch.observe(active)
+
+    # midspan vertical velocity of the deck per walker: v = phi_mid · etad (modes <= band)
+    kd = bridge.kernel_data(config.dt)
+    mid = kd.deck_phi.shape[0] // 2
+    phi_mid = np.zeros((n, kd.deck_phi.shape[2]))
+    for i, (c, _) in enumerate(pairs):
+        f = bridge.with_compliance(c).omega / (2.0 * np.pi)
+        phi_mid[i] = np.where(f <= band_limit, kd.deck_phi[mid, 1, :], 0.0)
+    v_prev = np.einsum("im,im->i", phi_mid, batch.etad)
+    peak = np.zeros(n)
+    steps = np.zeros(n, dtype=np.int64)
+    abs_action = np.zeros(n)
+    x0 = batch.q[:, 0].copy()
+    status = np.full(n, VK.RUNNING)
+    rec_q, rec_qd, rec_grf, rec_active = [], [], [], []
+    action = np.zeros((n, 6))
+    while active.any() and steps.max() < max_episode_steps:
+        a, _ = controller.predict(batch.obs, deterministic=True)
+        action[:] = np.clip(np.asarray(a, dtype=np.float64).reshape(n, 6), -1.0, 1.0)
+        batch.step(active, action)
+        steps[active] += 1
+        abs_action[active] += np.abs(action[active]).mean(axis=1)
+        v = np.einsum("im,im->i", phi_mid, batch.etad)
+        acc = np.abs(v - v_prev) / batch.ctrl_dt
+        peak[active] = np.maximum(peak[active], acc[active])
+        v_prev = v
+        if with_mos:
+            rec_q.append(batch.q.copy())
+            rec_qd.append(batch.qd.copy())
+            rec_grf.append(batch.grf.reshape(n, 2, 2, 2).sum(axis=2))
+            rec_active.append(active.copy())
+        ended = active & (batch.status != VK.RUNNING)
+        status[ended] = batch.status[ended]
+        active &= ~ended
+        active &= steps < max_episode_steps
+    mos = _margins(batch, rec_q, rec_qd, rec_grf, rec_active) if with_mos else [[] for _ in range(n)]
+    out = []
+    for i, (c, s) in enumerate(pairs):
+        out.append(EpisodeResult(
+            compliance=c, first_frequency=float(batch.first_frequency[i]), seed=s,
+            success=bool(status[i] == VK.SUCCESS), fell=bool(status[i] in (VK.FELL, VK.NON_FINITE)),
+            steps=int(steps[i]), distance=float(batch.q[i, 0] - x0[i]), peak_deck_acceleration=float(peak[i]),
+            mos=mos[i], mean_abs_action=float(abs_action[i] / max(steps[i], 1))))
+    return out
+
+
+def _margins(batch: WalkerBatch, rec_q, rec_qd, rec_grf, rec_active) -> list[list[float]]:
+    """Hof's margin at each heel strike of every walker's recorded episode."""
+    from bridgewalk_env.analysis.stability import margins_at_heel_strikes
+
+    if not rec_q:
+        return [[] for _ in range(batch.n)]
+    q = np.stack(rec_q, axis=1)
+    qd = np.stack(rec_qd, axis=1)
+    grf = np.stack(rec_grf, axis=1)
+    act = np.stack(rec_active, axis=1)
+    out = []
+    for i in range(batch.n):
+        k = int(act[i].sum())
+        if k < 2:
+            out.append([])
+            continue
+        t = batch.ctrl_dt * np.arange(1, k + 1)
+        res = margins_at_heel_strikes(batch.body, t, q[i, :k], qd[i, :k], grf[i, :k])
+        out.append([float(m) for m in res.margins])
+    return out
+
+
+def success_rate(results: Iterable[EpisodeResult]) -> float:
+    """Fraction of successful episodes."""
+    r = list(results)
+    return float(np.mean([e.success for e in r])) if r else float("nan")
+
+
+def summarise_compliance(results: Sequence[EpisodeResult]) -> dict[str, Any]:
+    """Statistics of the episodes at one compliance (all of ``results`` share it)."""
+    cs = {e.compliance for e in results}
+    if len(cs) != 1:
+        raise ValueError(f"results must share one compliance, got {sorted(cs)}")
+    peaks = np.array([e.peak_deck_acceleration for e in results])
+    mos = np.concatenate([np.asarray(e.mos, dtype=float) for e in results]) if results else np.zeros(0)
+    peak = float(np.median(peaks))
+    return {
+        "compliance": results[0].compliance,
+        "first_frequency": results[0].first_frequency,
+        "episodes": len(results),
+        "success_rate": success_rate(results),
+        "fall_rate": float(np.mean([e.fell for e in results])),
+        "steps_mean": float(np.mean([e.steps for e in results])),
+        "distance_mean": float(np.mean([e.distance for e in results])),
+        "peak_deck_acceleration_median": peak,
+        "peak_deck_acceleration_max": float(peaks.max()),
+        "comfort_class": serviceability.setra_comfort_class(peak),
+        "mos_mean": float(mos.mean()) if mos.size else None,
+        "mos_min": float(mos.min()) if mos.size else None,
+        "mean_abs_action": float(np.mean([e.mean_abs_action for e in results])),
+    }

@@ -1,0 +1,120 @@
+"""Load a trained policy (SB3 zip + VecNormalize statistics) as a controller, with clear errors.
+
+A model file that is missing, not an SB3 zip, or trained on another observation layout
+raises ``ValueError`` naming the file and what is wrong, before any episode runs.
+"""
+
+from __future__ import annotations
+
+import json
+import pickle
+import re
+import zipfile
+from pathlib import Path
+from typing import Any
+
+from .evaluation import LearnedController
+
+__all__ = ["load_controller", "vecnormalize_path_for", "model_algo"]
+
+_ALGO_MODULES = {"ppo": "stable_baselines3.ppo", "sac": "stable_baselines3.sac", "td3": "stable_baselines3.td3"}
+
+
+def vecnormalize_path_for(model_path: Path) -> Path:
+    """The statistics file saved beside a model by :mod:`agents.training`.
+
+    ``model.zip`` → ``vecnormalize.pkl``; ``best_model.zip`` → ``best_vecnormalize.pkl``;
+    ``checkpoints/model_<n>_steps.zip`` → ``checkpoints/model_vecnormalize_<n>_steps.pkl``;
+    ``<name>.zip`` → ``<name>_vecnormalize.pkl`` otherwise.
+    """
+    p = Path(model_path)
+    if p.name == "model.zip":
+        return p.with_name("vecnormalize.pkl")
+    if p.name == "best_model.zip":
+        return p.with_name("best_vecnormalize.pkl")
+    m = re.fullmatch(r"(.*)_(\d+)_steps\.zip", p.name)
+    if m:
+        return p.with_name(f"{m.group(1)}_vecnormalize_{m.group(2)}_steps.pkl")
+    return p.with_name(p.stem + "_vecnormalize.pkl")
+
+
+def model_algo(path: Path) -> str:
+    """``ppo``/``sac``/``td3`` of an SB3 model zip, read from its ``data`` entry."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"model file {str(path)!r} does not exist")
+    try:
+        with zipfile.ZipFile(path) as z:
+            data = json.loads(z.read("data"))
+    except (zipfile.BadZipFile, KeyError, json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ValueError(f"model file {str(path)!r} is not a stable-baselines3 model zip ({exc})") from None
+    module = str((data.get("policy_class") or {}).get("__module__", ""))
+    for algo, prefix in _ALGO_MODULES.items():
+        if module.startswith(prefix):
+            return algo
+    raise ValueError(f"model file {str(path)!r}: unknown policy module {module!r}; "
+                     f"supported: {', '.join(_ALGO_MODULES)}")
+
+
+def load_controller(model_path: str | Path, vecnormalize_path: str | Path | None = None,
+                    privileged: bool = False, device: str = "cpu", name: str = "learned") -> LearnedController:
+    """A trained model as a controller on raw BridgeWalk-v0 observations.
+
+    Parameters
+    ----------
+    model_path : path
+        SB3 ``.zip`` of PPO, SAC or TD3.
+    vecnormalize_path : path, optional
+        Its ``VecNormalize`` statistics (default: :func:`vecnormalize_path_for`). If the
+        default file does not exist the model is taken to use raw observations.
+    privileged : bool
+        Whether the env gives the privileged bridge block (44 entries instead of 39).
+
+    Raises
+    ------
+    ValueError
+        Missing or corrupt model/statistics file, or an observation layout that is not
+        BridgeWalk-v0's (the message names the file and both shapes).
+    """
+    from bridgewalk_env.envs.vector_kernel import OBS_BASE, OBS_PRIVILEGED
+
+    from .factory import algo_class
+
+    path = Path(model_path)
+    algo = model_algo(path)
+    try:
+        model = algo_class(algo).load(path, device=device)
+    except Exception as exc:
+        raise ValueError(f"model file {str(path)!r} could not be loaded as {algo} ({type(exc).__name__}: {exc})") \
+            from None
+    expected = (OBS_PRIVILEGED if privileged else OBS_BASE,)
+    got = tuple(model.observation_space.shape)
+    if got != expected:
+        raise ValueError(f"model file {str(path)!r} was trained on observations of shape {got}; BridgeWalk-v0 "
+                         f"(privileged={privileged}) gives {expected}")
+    if tuple(model.action_space.shape) != (6,):
+        raise ValueError(f"model file {str(path)!r} has actions of shape {model.action_space.shape}, expected (6,)")
+    vn_path = Path(vecnormalize_path) if vecnormalize_path is not None else vecnormalize_path_for(path)
+    if vecnormalize_path is None and not vn_path.exists():
+        return LearnedController(model, name=name)
+    vn = _load_vecnormalize(vn_path)
+    if not getattr(vn, "norm_obs", False):
+        return LearnedController(model, name=name)
+    if tuple(vn.obs_rms.mean.shape) != expected:
+        raise ValueError(f"statistics file {str(vn_path)!r} has observations of shape {vn.obs_rms.mean.shape}, "
+                         f"the model {expected}")
+    return LearnedController(model, vn.obs_rms, vn.clip_obs, vn.epsilon, name=name)
+
+
+def _load_vecnormalize(path: Path) -> Any:
+    if not path.is_file():
+        raise ValueError(f"statistics file {str(path)!r} does not exist")
+    try:
+        with open(path, "rb") as f:
+            vn = pickle.load(f)  # noqa: S301 (a file the user points at, written by VecNormalize.save)
+    except Exception as exc:
+        raise ValueError(f"statistics file {str(path)!r} is not a VecNormalize pickle ({type(exc).__name__}: {exc})") \
+            from None
+    if not hasattr(vn, "obs_rms"):
+        raise ValueError(f"statistics file {str(path)!r} holds a {type(vn).__name__}, not VecNormalize statistics")
+    return vn

@@ -1,0 +1,227 @@
+"""Training runs: a run directory per run, checkpoints, resume after a crash.
+
+A run directory ``<log_dir>/<algo>_<k>`` (``k`` the next free number: nothing is ever
+overwritten) holds
+
+==========================  ===================================================
+config.yml                  the resolved hyperparameters (file + overrides)
+args.yml                    the command-line arguments
+command.txt                 the command lines that made and resumed the run
+checkpoints/                ``model_<steps>_steps.zip`` + ``model_vecnormalize_<steps>_steps.pkl``
+                            (+ the replay buffer for SAC/TD3) every ``checkpoint_freq`` steps
+evaluations.json            periodic evaluations at fixed compliances
+best_model.zip              best policy by those evaluations, + ``best_vecnormalize.pkl``
+model.zip, vecnormalize.pkl the final policy and its observation statistics
+tb/                         TensorBoard logs
+report.json                 timesteps, wall time, last and best evaluation
+==========================  ===================================================
+
+A run killed at any moment (even SIGKILL) resumes from its newest complete checkpoint
+with :func:`resume`, losing at most one checkpoint interval.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shlex
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from bridgewalk_env.io import atomic_path, write_json
+
+from .factory import ALGOS, algo_class, apply_overrides, load_hyperparams, make_model, make_vec_env, validate
+
+__all__ = ["TrainArgs", "train", "resume", "new_run_dir", "latest_checkpoint"]
+
+_CKPT = re.compile(r"model_(\d+)_steps\.zip$")
+
+
+@dataclass
+class TrainArgs:
+    """The arguments of a training run (``train.py``'s options)."""
+
+    algo: str = "ppo"
+    config: str | None = None
+    total_timesteps: int | None = None
+    n_envs: int | None = None
+    seed: int = 0
+    device: str = "cpu"
+    log_dir: str = "runs"
+    overrides: dict[str, Any] = field(default_factory=dict)
+    progress_bar: bool = False
+    verbose: int = 0
+    threads: int = 1
+    """torch threads. 1 by default: the env steps on the same core, and on a 2-core
+    machine a second torch thread contends with it (small matrix products ran 40x slower)."""
+
+    def __post_init__(self) -> None:
+        if self.algo not in ALGOS:
+            raise ValueError(f"unknown algorithm {self.algo!r}; valid: {', '.join(ALGOS)}")
+        for name in ("total_timesteps", "n_envs"):
+            v = getattr(self, name)
+            if v is not None and (int(v) != v or v < 1):
+                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        if int(self.threads) != self.threads or self.threads < 1:
+            raise ValueError(f"threads must be a positive integer, got {self.threads!r}")
+        if int(self.seed) != self.seed or self.seed < 0:
+            raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
+
+
+def resolve_hyperparams(args: TrainArgs) -> dict[str, Any]:
+    """The run's hyperparameters: config file, then ``key=value`` overrides, then options."""
+    hp = load_hyperparams(args.algo, args.config)
+    hp = apply_overrides(args.algo, hp, args.overrides)
+    if args.n_envs is not None:
+        hp["n_envs"] = int(args.n_envs)
+    if args.total_timesteps is not None:
+        hp["n_timesteps"] = int(args.total_timesteps)
+    hp["n_timesteps"] = int(float(hp["n_timesteps"]))
+    validate(args.algo, hp)
+    return hp
+
+
+def new_run_dir(log_dir: str | Path, algo: str) -> Path:
+    """Create ``<log_dir>/<algo>_<k>`` with the next free ``k`` (never an existing folder)."""
+    root = Path(log_dir)
+    root.mkdir(parents=True, exist_ok=True)
+    k = 1 + max([int(m.group(1)) for p in root.iterdir() if (m := re.fullmatch(rf"{algo}_(\d+)", p.name))],
+                default=0)
+    while True:
+        path = root / f"{algo}_{k}"
+        try:
+            path.mkdir()
+            return path
+        except FileExistsError:  # another run took it meanwhile
+            k += 1
+
+
+def _write_yaml(path: Path, data: Any) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+
+
+def _append_command(run_dir: Path) -> None:
+    with open(run_dir / "command.txt", "a") as f:
+        f.write(shlex.join([Path(sys.executable).name, *sys.argv]) + "\n")
+
+
+def _callbacks(run_dir: Path, hp: dict[str, Any], algo: str):
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
+
+    from .callbacks import ComplianceEvalCallback
+
+    n_envs = int(hp["n_envs"])
+    ckpt = CheckpointCallback(save_freq=max(int(float(hp.get("checkpoint_freq", 100_000))) // n_envs, 1),
+                              save_path=str(run_dir / "checkpoints"), name_prefix="model",
+                              save_replay_buffer=algo != "ppo", save_vecnormalize=True)
+    ev = hp.get("eval") or {}
+    cbs = [ckpt]
+    if ev.get("compliances"):
+        cbs.append(ComplianceEvalCallback(run_dir, ev["compliances"], int(ev.get("n_episodes", 4)),
+                                          int(float(ev.get("freq", 100_000))), env_kwargs=hp.get("env_kwargs")))
+    return CallbackList(cbs)
+
+
+def _learn(model, run_dir: Path, hp: dict[str, Any], algo: str, total: int, progress_bar: bool,
+           reset: bool) -> None:
+    from .callbacks import save_model
+
+    t0 = time.perf_counter()
+    steps0 = model.num_timesteps
+    remaining = max(total - model.num_timesteps, 0)
+    if remaining:
+        model.learn(remaining, callback=_callbacks(run_dir, hp, algo), progress_bar=progress_bar,
+                    tb_log_name="tb", reset_num_timesteps=reset)
+    save_model(model, run_dir / "model.zip", run_dir / "vecnormalize.pkl")
+    wall = time.perf_counter() - t0
+    evals = json.loads((run_dir / "evaluations.json").read_text()) if (run_dir / "evaluations.json").exists() else []
+    prev = json.loads((run_dir / "report.json").read_text()) if (run_dir / "report.json").exists() else {}
+    sessions = list(prev.get("sessions", [])) + [
+        {"start_timesteps": int(steps0), "end_timesteps": int(model.num_timesteps), "wall_time_s": wall,
+         "steps_per_second": (model.num_timesteps - steps0) / max(wall, 1e-9)}]
+    write_json(run_dir / "report.json", {
+        "algo": algo, "timesteps": int(model.num_timesteps), "target_timesteps": int(total),
+        "wall_time_s": sum(x["wall_time_s"] for x in sessions),
+        "sessions": sessions,
+        "last_evaluation": evals[-1] if evals else None,
+        "best_evaluation": max(evals, key=lambda e: (e["success_rate"], e["distance_mean"])) if evals else None,
+        "model": "model.zip", "vecnormalize": "vecnormalize.pkl",
+        "best_model": "best_model.zip" if (run_dir / "best_model.zip").exists() else None,
+    })
+
+
+def _set_threads(n: int) -> None:
+    import torch
+
+    torch.set_num_threads(int(n))
+
+
+def train(args: TrainArgs) -> Path:
+    """Train a new run; returns its directory. Bad arguments raise before anything is written."""
+    hp = resolve_hyperparams(args)
+    _set_threads(args.threads)
+    run_dir = new_run_dir(args.log_dir, args.algo)
+    _write_yaml(run_dir / "config.yml", hp)
+    _write_yaml(run_dir / "args.yml", {**asdict(args), "overrides": dict(args.overrides)})
+    _append_command(run_dir)
+    env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
+    model = make_model(args.algo, env, hp, args.seed, args.device, str(run_dir / "tb"), args.verbose)
+    _learn(model, run_dir, hp, args.algo, hp["n_timesteps"], args.progress_bar, reset=True)
+    env.close()
+    return run_dir
+
+
+def latest_checkpoint(run_dir: str | Path) -> list[tuple[int, Path]]:
+    """Checkpoints of a run, newest first: ``[(steps, model_path), …]``."""
+    d = Path(run_dir) / "checkpoints"
+    found = [(int(m.group(1)), p) for p in d.glob("model_*_steps.zip") if (m := _CKPT.search(p.name))] \
+        if d.is_dir() else []
+    return sorted(found, reverse=True)
+
+
+def resume(run_dir: str | Path, progress_bar: bool = False, device: str | None = None) -> Path:
+    """Continue a run from its newest loadable checkpoint to its target step count.
+
+    Raises
+    ------
+    ValueError
+        If ``run_dir`` is not a run directory or holds no loadable checkpoint.
+    """
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    run_dir = Path(run_dir)
+    for name in ("config.yml", "args.yml"):
+        if not (run_dir / name).is_file():
+            raise ValueError(f"--resume {run_dir}: not a run directory (no {name})")
+    args = yaml.safe_load((run_dir / "args.yml").read_text())
+    algo = args["algo"]
+    hp = load_hyperparams(algo, run_dir / "config.yml")
+    device = device or args.get("device", "cpu")
+    _set_threads(int(args.get("threads", 1)))
+    errors = []
+    for steps, path in latest_checkpoint(run_dir):
+        vn_path = path.parent / f"model_vecnormalize_{steps}_steps.pkl"
+        rb_path = path.parent / f"model_replay_buffer_{steps}_steps.pkl"
+        try:
+            env = make_vec_env(hp["n_envs"], int(args["seed"]) + steps, hp.get("env_kwargs"), None)
+            if hp.get("normalize"):
+                env = VecNormalize.load(str(vn_path), env)
+                env.training = True
+            model = algo_class(algo).load(path, env=env, device=device,
+                                          tensorboard_log=str(run_dir / "tb"))
+            if algo != "ppo":
+                model.load_replay_buffer(rb_path)
+        except Exception as exc:  # a checkpoint cut short by the kill: try the one before
+            errors.append(f"{path.name}: {type(exc).__name__}: {exc}")
+            continue
+        _append_command(run_dir)
+        _learn(model, run_dir, hp, algo, int(hp["n_timesteps"]), progress_bar, reset=False)
+        env.close()
+        return run_dir
+    raise ValueError(f"--resume {run_dir}: no loadable checkpoint" + (f" ({'; '.join(errors)})" if errors else ""))

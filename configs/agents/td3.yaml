@@ -1,0 +1,26 @@
+# TD3 hyperparameters for BridgeWalk-v0 (rl-zoo3 style; see configs/agents/ppo.yaml for the extra keys).
+
+BridgeWalk-v0:
+  n_envs: 8
+  n_timesteps: !!float 1.0e6
+  policy: MlpPolicy
+  buffer_size: 300000
+  learning_starts: 10000
+  batch_size: 256
+  train_freq: 8
+  gradient_steps: 8
+  gamma: 0.995
+  tau: 0.005
+  learning_rate: !!float 3.0e-4
+  noise_type: normal               # Gaussian exploration noise on the normalised residual
+  noise_std: 0.1                   # the baseline walks under sigma 0.1 residual noise
+  policy_kwargs:
+    net_arch: [128, 128]
+  residual_init: zero              # last actor layer zeroed: tanh(0) = 0, the baseline
+  normalize: {norm_obs: true, norm_reward: true, clip_obs: 10.0}
+  env_kwargs: {}
+  eval:
+    freq: 100000
+    compliances: [1.0, 60.0, 100.0, 150.0, 250.0]
+    n_episodes: 4
+  checkpoint_freq: 100000
