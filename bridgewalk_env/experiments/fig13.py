@@ -16,110 +16,25 @@ the range, it is below c_min); ``above_range`` (it crosses every grid point: cri
 compliance > c_max). A crossing grid point above the first failure (non-monotonic
 stability) is reported as ``non_monotonic``; the search keeps the first failure.
 The search is deterministic (nominal start, fixed step): the same config and seed give
-the same number.
+the same number. The search itself (:func:`find_critical_compliance`,
+:class:`CriticalSearch`) lives in :mod:`bridgewalk_env.analysis.stability`.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
+from ..analysis.stability import CriticalSearch, find_critical_compliance
 from ..io import save_figure, write_json
-from .common import (ExperimentConfig, check_compliance, make_bridge, make_simulator, run_crossing, run_metadata)
+from .common import (ExperimentConfig, make_bridge, make_simulator, run_crossing, run_metadata)
 from .figures import close, figure, write_csv
 
 NAME = "fig13"
 
-
-@dataclass
-class CriticalSearch:
-    """Outcome of :func:`find_critical_compliance`."""
-
-    status: str
-    """found, below_range or above_range."""
-    critical_compliance: float | None
-    """Largest compliance seen to cross at the end of the search (None if below_range)."""
-    bracket: tuple[float | None, float | None]
-    """(largest crossing c, smallest failing c) of the final bracket."""
-    grid: list[float]
-    grid_crossed: list[bool | None]
-    """Per grid point: crossed, or None where not evaluated (above the first failure)."""
-    evaluations: list[dict[str, Any]] = field(default_factory=list)
-    """Every evaluation in order: c, crossed, stage (grid / bisection)."""
-    n_bisections: int = 0
-    rel_tol: float = 0.0
-    non_monotonic: bool = False
-    c_range: tuple[float, float] = (0.0, 0.0)
-
-    def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
-
-
-def find_critical_compliance(crosses: Callable[[float], bool], c_min: float, c_max: float, n_grid: int,
-                             rel_tol: float, max_bisections: int = 20, check_all_grid: bool = True) -> CriticalSearch:
-    """Largest c in [c_min, c_max] with ``crosses(c)`` true, by log grid + log bisection.
-
-    Parameters
-    ----------
-    crosses : callable(c) -> bool
-        The predicate (e.g. the baseline crosses the bridge of compliance c).
-    c_min, c_max : float
-        Search range, 0 < c_min < c_max, inside the allowed compliance range.
-    n_grid : int
-        Log-spaced grid points (>= 2), evaluated in ascending order.
-    rel_tol : float
-        Stop when c_fail / c_cross − 1 <= rel_tol (0 < rel_tol < 1).
-    max_bisections : int
-    check_all_grid : bool
-        Also evaluate the grid above the first failure (reports non-monotonicity).
-
-    Returns
-    -------
-    CriticalSearch
-    """
-    c_min, c_max = check_compliance(c_min, "c_min"), check_compliance(c_max, "c_max")
-    if not c_min < c_max:
-        raise ValueError(f"c_min must be < c_max, got {c_min} and {c_max}")
-    if int(n_grid) != n_grid or n_grid < 2:
-        raise ValueError(f"n_grid must be an integer >= 2, got {n_grid}")
-    if not 0.0 < rel_tol < 1.0:
-        raise ValueError(f"rel_tol must lie in (0, 1), got {rel_tol}")
-    grid = [float(c) for c in np.geomspace(c_min, c_max, int(n_grid))]
-    evals: list[dict[str, Any]] = []
-
-    def ev(c: float, stage: str) -> bool:
-        ok = bool(crosses(c))
-        evals.append({"c": c, "crossed": ok, "stage": stage})
-        return ok
-
-    grid_ok: list[bool | None] = [None] * len(grid)
-    first_fail = None
-    for i, c in enumerate(grid):
-        if first_fail is not None and not check_all_grid:
-            break
-        grid_ok[i] = ev(c, "grid")
-        if not grid_ok[i] and first_fail is None:
-            first_fail = i
-    base = dict(grid=grid, grid_crossed=grid_ok, evaluations=evals, rel_tol=float(rel_tol), c_range=(c_min, c_max))
-    if first_fail is None:
-        return CriticalSearch("above_range", None, (grid[-1], None), **base)
-    non_mono = any(ok for ok in grid_ok[first_fail + 1:] if ok is not None)
-    if first_fail == 0:
-        return CriticalSearch("below_range", None, (None, grid[0]), non_monotonic=non_mono, **base)
-    lo, hi = grid[first_fail - 1], grid[first_fail]
-    n = 0
-    while hi / lo - 1.0 > rel_tol and n < max_bisections:
-        mid = math.sqrt(lo * hi)
-        if ev(mid, "bisection"):
-            lo = mid
-        else:
-            hi = mid
-        n += 1
-    return CriticalSearch("found", lo, (lo, hi), n_bisections=n, non_monotonic=non_mono, **base)
+__all__ = ["NAME", "CriticalSearch", "find_critical_compliance", "CrossingPredicate", "search_gait", "run"]
 
 
 class CrossingPredicate:
