@@ -32,7 +32,10 @@ from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 
 __all__ = ["Controller", "LearnedController", "EpisodeResult", "run_episodes", "success_rate",
-           "summarise_compliance"]
+           "summarise_compliance", "MarginSettings", "stability_margin", "NOMINAL_COMPLIANCE"]
+
+#: the nominal bridge (f1 = 10.09 Hz): always evaluated
+NOMINAL_COMPLIANCE = 1.0
 
 
 class Controller(Protocol):
@@ -209,7 +212,7 @@ def _margins(batch: WalkerBatch, rec_q, rec_qd, rec_grf, rec_active) -> list[lis
             continue
         t = batch.ctrl_dt * np.arange(1, k + 1)
         res = margins_at_heel_strikes(batch.body, t, q[i, :k], qd[i, :k], grf[i, :k])
-        out.append([float(m) for m in res.margins])
+        out.append([float(m) for m in res.margin])
     return out
 
 
@@ -242,3 +245,82 @@ def summarise_compliance(results: Sequence[EpisodeResult]) -> dict[str, Any]:
         "mos_min": float(mos.min()) if mos.size else None,
         "mean_abs_action": float(np.mean([e.mean_abs_action for e in results])),
     }
+
+
+# --------------------------------------------------------------------------- stability margin
+@dataclass(frozen=True)
+class MarginSettings:
+    """How :func:`stability_margin` measures a controller (defaults: ``evaluate.py``'s).
+
+    The critical compliance is searched on a log grid of ``n_grid`` points in
+    [c_min, c_max] refined by log bisection to ``rel_tol``; a compliance passes when at
+    least ``threshold`` of ``n_episodes`` seeded, perturbed episodes complete the crossing
+    (definition and non-monotonic cases: :mod:`bridgewalk_env.analysis.stability`).
+    ``rigid_compliance`` stands for rigid ground: a deck 100x stiffer than the nominal
+    one (f1 ≈ 101 Hz, ~1 µm under the walker).
+    """
+
+    c_min: float = 1.0
+    c_max: float = 1000.0
+    n_grid: int = 16
+    rel_tol: float = 0.05
+    threshold: float = 0.9
+    n_episodes: int = 20
+    seed: int = 10_000
+    rigid_compliance: float = 0.01
+    max_episode_steps: int = MAX_EPISODE_STEPS
+    with_mos: bool = True
+
+    def __post_init__(self) -> None:
+        from bridgewalk_env.analysis.stability import check_search_range
+
+        check_search_range(self.c_min, self.c_max, self.n_grid, self.rel_tol)
+        if not 0.0 < self.threshold <= 1.0:
+            raise ValueError(f"threshold must lie in (0, 1], got {self.threshold}")
+        if int(self.n_episodes) != self.n_episodes or self.n_episodes < 1:
+            raise ValueError(f"n_episodes must be a positive integer, got {self.n_episodes!r}")
+        if int(self.max_episode_steps) != self.max_episode_steps or self.max_episode_steps < 1:
+            raise ValueError(f"max_episode_steps must be a positive integer, got {self.max_episode_steps!r}")
+        if not 0.0 < self.rigid_compliance < self.c_min:
+            raise ValueError(f"rigid_compliance must lie in (0, c_min = {self.c_min}), got {self.rigid_compliance}")
+
+
+def stability_margin(controller: Controller, settings: MarginSettings | None = None,
+                     env_kwargs: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The controller's critical compliance and the per-compliance statistics behind it.
+
+    The grid (and the rigid-ground case) runs as one batch; each bisection point is
+    another batch of ``n_episodes``.
+
+    Returns
+    -------
+    dict
+        ``critical_compliance`` (None when not found in the range; see ``search.status``),
+        ``critical_first_frequency`` (Hz), ``search`` (the full
+        :class:`~bridgewalk_env.analysis.stability.SuccessRateSearch`), ``rigid`` and
+        ``nominal`` (c = 1) summaries, ``per_compliance`` (every evaluated compliance,
+        ascending, :func:`summarise_compliance`).
+    """
+    from bridgewalk_env.analysis.stability import success_rate_search
+
+    s = settings or MarginSettings()
+    kw = dict(env_kwargs=env_kwargs, max_episode_steps=s.max_episode_steps, with_mos=s.with_mos, seed=s.seed)
+    grid = [float(c) for c in np.geomspace(s.c_min, s.c_max, int(s.n_grid))]
+    cache: dict[float, list[EpisodeResult]] = {}
+    extra = [s.rigid_compliance] + ([NOMINAL_COMPLIANCE] if NOMINAL_COMPLIANCE not in grid else [])
+    for r in run_episodes(controller, [*extra, *grid], s.n_episodes, **kw):
+        cache.setdefault(r.compliance, []).append(r)
+
+    def rate(c: float) -> float:
+        c = float(c)
+        if c not in cache:
+            cache[c] = run_episodes(controller, [c], s.n_episodes, **kw)
+        return success_rate(cache[c])
+
+    search = success_rate_search(rate, s.c_min, s.c_max, s.n_grid, s.rel_tol, s.threshold)
+    crit = search.critical_compliance
+    f1 = nominal_bridge().with_compliance(crit).first_frequency if crit else None
+    per_c = [summarise_compliance(cache[c]) for c in sorted(cache) if c != s.rigid_compliance]
+    return {"critical_compliance": crit, "critical_first_frequency": f1, "search": search.to_dict(),
+            "rigid": summarise_compliance(cache[s.rigid_compliance]),
+            "nominal": summarise_compliance(cache[NOMINAL_COMPLIANCE]), "per_compliance": per_c}

@@ -17,7 +17,7 @@ from .evaluation import LearnedController
 
 __all__ = ["load_controller", "vecnormalize_path_for", "model_algo"]
 
-_ALGO_MODULES = {"ppo": "stable_baselines3.ppo", "sac": "stable_baselines3.sac", "td3": "stable_baselines3.td3"}
+_ALGOS = ("ppo", "sac", "td3")
 
 
 def vecnormalize_path_for(model_path: Path) -> Path:
@@ -48,12 +48,11 @@ def model_algo(path: Path) -> str:
             data = json.loads(z.read("data"))
     except (zipfile.BadZipFile, KeyError, json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"model file {str(path)!r} is not a stable-baselines3 model zip ({exc})") from None
-    module = str((data.get("policy_class") or {}).get("__module__", ""))
-    for algo, prefix in _ALGO_MODULES.items():
-        if module.startswith(prefix):
+    # the saved hyperparameters tell the algorithms apart (PPO's policy class is SB3's generic one)
+    for algo, key in (("ppo", "clip_range"), ("td3", "target_policy_noise"), ("sac", "target_entropy")):
+        if key in data:
             return algo
-    raise ValueError(f"model file {str(path)!r}: unknown policy module {module!r}; "
-                     f"supported: {', '.join(_ALGO_MODULES)}")
+    raise ValueError(f"model file {str(path)!r} is not a PPO, SAC or TD3 model (supported: {', '.join(_ALGOS)})")
 
 
 def load_controller(model_path: str | Path, vecnormalize_path: str | Path | None = None,

@@ -61,6 +61,7 @@ __all__ = [
     "com_trajectory",
     "HeelStrikeMargins",
     "margins_at_heel_strikes",
+    "check_search_range",
     "step_jacobian",
     "floquet_multipliers",
     "FixedPoint",
@@ -971,7 +972,8 @@ class SuccessRateSearch(CriticalSearch):
         return np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
 
 
-def _check_search(c_min, c_max, n_grid, rel_tol) -> tuple[float, float]:
+def check_search_range(c_min, c_max, n_grid, rel_tol) -> tuple[float, float]:
+    """(c_min, c_max) checked with the grid size and tolerance of a search; ValueError naming the bad one."""
     from ..experiments.common import check_compliance  # the allowed range lives with the experiments
 
     c_min, c_max = check_compliance(c_min, "c_min"), check_compliance(c_max, "c_max")
@@ -1038,7 +1040,7 @@ def find_critical_compliance(crosses: Callable[[float], bool], c_min: float, c_m
     -------
     CriticalSearch
     """
-    c_min, c_max = _check_search(c_min, c_max, n_grid, rel_tol)
+    c_min, c_max = check_search_range(c_min, c_max, n_grid, rel_tol)
     evals: list[dict[str, Any]] = []
 
     def ev(c: float, stage: str) -> bool:
@@ -1086,7 +1088,7 @@ def success_rate_search(success_rate: Callable[[float], float], c_min: float, c_
         Bad range, grid, tolerance or threshold (the message names the parameter), or a
         success rate outside [0, 1].
     """
-    c_min, c_max = _check_search(c_min, c_max, n_grid, rel_tol)
+    c_min, c_max = check_search_range(c_min, c_max, n_grid, rel_tol)
     thr = float(threshold)
     if not 0.0 < thr <= 1.0:
         raise ValueError(f"threshold must lie in (0, 1], got {threshold}")

@@ -1,0 +1,100 @@
+#!/usr/bin/env python
+"""Stability margin of a learned residual policy against the spline+PD baseline.
+
+Examples
+--------
+python evaluate.py                                     # the shipped pretrained PPO policy
+python evaluate.py --model runs/ppo_1/best_model.zip --out results/ppo_1
+python evaluate.py --model runs/ppo_1/model.zip --n-episodes 10 --n-grid 8   # quicker
+
+For each controller: the critical compliance (largest bridge compliance up to which it
+completes >= 90 % of seeded, perturbed crossings: log grid + bisection), and per
+compliance the success rate, steps, Hof's margin of stability, peak deck acceleration
+and comfort class; rigid ground (a 100x stiffer deck) and the nominal 10 Hz bridge.
+Writes OUT/report.json, OUT/report.csv and OUT/report.png; an existing non-empty OUT is
+refused unless --overwrite.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+PRETRAINED = ROOT / "pretrained" / "ppo_bridgewalk.zip"
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
+    p.add_argument("--model", help=f"SB3 model zip (default: the shipped {PRETRAINED.relative_to(ROOT)})")
+    p.add_argument("--vecnormalize", help="its VecNormalize statistics (default: the file saved beside it)")
+    p.add_argument("--out", default="results/evaluation", help="output folder (default: results/evaluation)")
+    p.add_argument("--overwrite", action="store_true", help="replace the results in a non-empty --out")
+    p.add_argument("--n-episodes", type=int, default=20, help="episodes per compliance (default: 20)")
+    p.add_argument("--seed", type=int, default=10_000, help="first episode seed (default: 10000, held out)")
+    p.add_argument("--c-min", type=float, default=1.0, help="smallest compliance of the grid (default: 1)")
+    p.add_argument("--c-max", type=float, default=1000.0, help="largest compliance of the grid (default: 1000)")
+    p.add_argument("--n-grid", type=int, default=16, help="log grid points (default: 16)")
+    p.add_argument("--rel-tol", type=float, default=0.05, help="bisection tolerance on c (default: 0.05)")
+    p.add_argument("--threshold", type=float, default=0.9, help="passing success rate (default: 0.9)")
+    p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
+    p.add_argument("--no-floquet", action="store_true", help="skip the Floquet multipliers")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from dataclasses import asdict
+
+    from agents.baseline import BaselinePolicy
+    from agents.evaluation import MarginSettings, stability_margin
+    from agents.loading import load_controller
+    from agents.report import write_report
+    from bridgewalk_env.io import prepare_output_dir
+
+    try:
+        settings = MarginSettings(c_min=args.c_min, c_max=args.c_max, n_grid=args.n_grid, rel_tol=args.rel_tol,
+                                  threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed)
+        controllers = {"baseline": BaselinePolicy()}
+        model_path = None
+        if not args.baseline_only:
+            model_path = Path(args.model) if args.model else PRETRAINED
+            controllers["learned"] = load_controller(model_path, args.vecnormalize)
+        out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    except ValueError as exc:
+        print(f"evaluate.py: error: {exc}", file=sys.stderr)
+        return 2
+    results = {}
+    for name, controller in controllers.items():
+        print(f"evaluating {name} ...", flush=True)
+        results[name] = stability_margin(controller, settings)
+        results[name]["floquet"] = None if args.no_floquet else floquet(name, controller)
+        crit = results[name]["critical_compliance"]
+        print(f"  critical compliance: {crit if crit is None else f'{crit:.4g}'} "
+              f"({results[name]['search']['status']}); rigid {results[name]['rigid']['success_rate']:.2f}, "
+              f"10 Hz bridge {results[name]['nominal']['success_rate']:.2f}", flush=True)
+    report = write_report(out, results, asdict(settings),
+                          {"model": str(model_path) if model_path else None})
+    if report["margin_ratio"] is not None:
+        print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
+    print(f"report: {out / 'report.json'}")
+    return 0
+
+
+def floquet(name: str, controller) -> dict | None:
+    """Largest Floquet multiplier of the deterministic nominal walk on rigid ground (stride map)."""
+    from agents.baseline import BaselinePolicy
+    from bridgewalk_env.analysis.stability import baseline_floquet
+
+    if isinstance(controller, BaselinePolicy):
+        res = baseline_floquet("normal")
+        return {"max_modulus": res.max_modulus, "max_modulus_check": res.max_modulus_check,
+                "multipliers_abs": [abs(complex(m)) for m in res.multipliers], "section": "right heel strike",
+                "ground": "rigid"}
+    return None  # the env-engine stride map for a learned policy: not built yet (see the README)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
