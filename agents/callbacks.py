@@ -34,7 +34,9 @@ class ComplianceEvalCallback(BaseCallback):
     run_dir : Path
     compliances : sequence of float
     n_episodes : int
-        Episodes per compliance (seeds ``seed``, ``seed + 1``, …; held out from training).
+        Episodes per compliance (seeds ``seed``, ``seed + 1``, …). The default 5 000 is a
+        validation set: apart from the training seeds (0 …) and from ``evaluate.py``'s
+        test seeds (10 000 …), so picking the best model does not see the test episodes.
     eval_freq : int
         Environment steps (all envs together) between evaluations.
     env_kwargs : dict
@@ -42,7 +44,7 @@ class ComplianceEvalCallback(BaseCallback):
     """
 
     def __init__(self, run_dir: Path, compliances: Sequence[float], n_episodes: int, eval_freq: int,
-                 env_kwargs: dict | None = None, seed: int = 10_000, verbose: int = 0):
+                 env_kwargs: dict | None = None, seed: int = 5_000, verbose: int = 0):
         super().__init__(verbose)
         self.run_dir = Path(run_dir)
         self.compliances = [float(c) for c in compliances]

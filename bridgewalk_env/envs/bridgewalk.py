@@ -180,8 +180,9 @@ class BridgeWalkEnv(gym.Env):
 
     Each reset draws the bridge: ``randomization.parameter`` (compliance c, or first
     frequency f1 in Hz) from ``randomization.distribution`` on [low, high]; default c
-    log-uniform on [1, 300], i.e. f1 from 10.09 Hz down to 0.58 Hz (f1 ∝ 1/√c): about
-    3.5 x the baseline's critical compliance (fig13, normal gait: 86.3).
+    log-uniform on [1, 1000], i.e. f1 from 10.09 Hz down to 0.32 Hz (f1 ∝ 1/√c): about
+    4 x the baseline's critical compliance (251, ``evaluate.py``: the largest c up to
+    which it completes ≥ 90 % of 20 seeded perturbed crossings).
     ``reset(options={"compliance": c})`` or ``options={"first_frequency": f}`` fixes it
     (the draw is still made, so the random stream does not shift). The walker starts at
     the plan's initial state (right foot leading, plan clock 0) with the torso ``approach``
@@ -220,7 +221,7 @@ class BridgeWalkEnv(gym.Env):
     | ``render_mode`` | str | None | "rgb_array" or "human" |
     | ``config`` | path, mapping or EnvConfig | ``configs/env/bridgewalk.yaml`` | the whole configuration |
     | ``privileged`` | bool | False | append the bridge block to the observation |
-    | ``randomization`` | mapping | c log-uniform [1, 300] | ``parameter``, ``distribution``, ``low``, ``high`` |
+    | ``randomization`` | mapping | c log-uniform [1, 1000] | ``parameter``, ``distribution``, ``low``, ``high`` |
     | ``reward`` | mapping | see Rewards | term weights |
     | ``residual_fraction`` | 6 floats | 0.3 each | residual limit / joint-torque limit |
     | ``perturb`` | bool | True | seeded start perturbation |

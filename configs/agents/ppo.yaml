@@ -26,6 +26,6 @@ BridgeWalk-v0:
   env_kwargs: {}                   # BridgeWalk-v0 config overrides (configs/env/bridgewalk.yaml)
   eval:
     freq: 100000                   # environment steps between evaluations
-    compliances: [1.0, 60.0, 100.0, 150.0, 250.0]
-    n_episodes: 4                  # per compliance (held-out seeds from 10000)
+    compliances: [1.0, 25.0, 100.0, 250.0, 400.0, 630.0]   # around and beyond the baseline's critical 251
+    n_episodes: 8                  # per compliance (validation seeds from 5000; evaluate.py tests on 10000+)
   checkpoint_freq: 100000          # environment steps between checkpoints (a SIGKILL loses at most this)

@@ -21,6 +21,6 @@ BridgeWalk-v0:
   env_kwargs: {}
   eval:
     freq: 100000
-    compliances: [1.0, 60.0, 100.0, 150.0, 250.0]
-    n_episodes: 4
+    compliances: [1.0, 25.0, 100.0, 250.0, 400.0, 630.0]   # around and beyond the baseline's critical 251
+    n_episodes: 8
   checkpoint_freq: 100000

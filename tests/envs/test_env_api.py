@@ -146,9 +146,9 @@ def test_default_draw_is_log_uniform_over_the_configured_range():
 
 
 def test_config_is_validated():
-    # the default range must run well beyond the baseline's critical compliance (fig13,
-    # normal gait: 86.3), so that part of it is one the baseline cannot walk
-    assert load_env_config().randomization.high >= 2 * 86.3
+    # the default range must run well beyond the baseline's critical compliance (evaluate.py:
+    # 251, >= 90 % of 20 perturbed crossings), so that part of it is one the baseline cannot walk
+    assert load_env_config().randomization.high >= 2 * 251
     with pytest.raises(ConfigError, match="env.rewards"):
         load_env_config(rewards={})
     with pytest.raises(ConfigError, match="high"):
