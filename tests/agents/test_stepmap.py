@@ -1,0 +1,100 @@
+"""Floquet multiplier of the env's closed loop (agents.stepmap) against the simulator's map."""
+
+import json
+
+import numpy as np
+import pytest
+
+from agents.baseline import BaselinePolicy
+from agents.stepmap import controller_floquet
+
+#: baseline_floquet("normal").max_modulus (analysis.stability, docs/experiments.md):
+#: the simulator's one-stride map with the 1 ms substep grid re-aligned at the section
+BASELINE_FLOQUET = 0.682
+#: Tolerance. With zero residual the env's loop is the simulator's, bit for bit; what
+#: differs is the map: analysis.stability differentiates one stride with the substep grid
+#: re-aligned at its section, and that number moves with the alignment (0.44 ... 0.68 for
+#: section heights 3.6 ... 10 mm), while here the walk keeps its own, drifting alignment
+#: (the same simulator's own walk from its fixed point: 0.76 over 2 strides). Measured
+#: here: 0.736 (2 strides), 0.738 (30). A broken Jacobian (a factor 2 in the step, a
+#: sign, a missing coordinate) moves it by far more than 0.1.
+TOL = 0.1
+
+
+class _Policy:
+    """A residual policy on the raw observation."""
+
+    def __init__(self, fn, name):
+        self.fn, self.name = fn, name
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        return np.asarray(self.fn(np.asarray(obs, dtype=np.float64)), dtype=np.float32), None
+
+
+def _speed_feedback(gain):
+    """Ankle residual gain · (torso vx − 1 m/s) on both ankles (obs 2); with gain < 0 it feeds
+    the walking speed's error back positively (the baseline's slowest mode is the speed)."""
+    def fn(o):
+        a = np.zeros((o.shape[0], 6))
+        a[:, 2] = a[:, 5] = gain * (o[:, 2] - 1.0)
+        return np.clip(a, -1.0, 1.0)
+    return _Policy(fn, f"speed_feedback_{gain}")
+
+
+@pytest.fixture(scope="module")
+def baseline_result():
+    return controller_floquet(BaselinePolicy(), n_strides=2, check=False, decay=False)
+
+
+def test_baseline_agrees_with_the_simulator_map(baseline_result):
+    r = baseline_result
+    assert r["status"] == "ok" and r["ground"] == "rigid" and r["compliance"] == 0.01
+    assert abs(r["max_modulus"] - BASELINE_FLOQUET) < TOL
+    assert r["max_modulus"] < 1.0
+    assert len(r["coordinates"]) == 18 and not r["obs_memory"]  # the baseline reads no observation
+    assert [p["steps"] for p in r["per_stride"]] in ([102, 101], [101, 102])  # ~101.5 control steps per stride
+
+
+def test_result_is_deterministic_and_json(baseline_result):
+    again = controller_floquet(BaselinePolicy(), n_strides=2, check=False, decay=False)
+    assert again["max_modulus"] == baseline_result["max_modulus"]
+    assert again["multipliers_abs"] == baseline_result["multipliers_abs"]
+    text = json.dumps(baseline_result, allow_nan=False)
+    assert json.loads(text)["max_modulus"] == baseline_result["max_modulus"]
+
+
+def test_positive_speed_feedback_is_less_stable(baseline_result):
+    r = controller_floquet(_speed_feedback(-1.0), n_strides=2, check=False, decay=False)  # measured 4.8
+    json.dumps(r, allow_nan=False)
+    assert r["obs_memory"] and len(r["coordinates"]) == 26
+    assert r["status"] == "fell" or r["max_modulus"] > baseline_result["max_modulus"] + 0.05
+
+
+def test_a_falling_controller_is_reported():
+    push = np.array([-1, 0.2, 0, -1, 0.2, 0], dtype=np.float32)  # falls within ~2 s
+    r = controller_floquet(_Policy(lambda o: np.tile(push, (o.shape[0], 1)), "push"), n_strides=1, n_settle=2,
+                           check=False, decay=False)
+    assert r["status"] == "fell" and r["max_modulus"] is None and "fell" in r["message"]
+    json.dumps(r, allow_nan=False)
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError, match="n_strides"):
+        controller_floquet(n_strides=0)
+    with pytest.raises(ValueError, match="eps"):
+        controller_floquet(eps=-1.0)
+    with pytest.raises(ValueError, match="compliance"):
+        controller_floquet(compliance=0.0)
+
+
+@pytest.mark.slow
+def test_live_baseline_floquet_and_eps_check():
+    """The documented 0.682 is still what analysis.stability computes; eps and eps/10 agree here."""
+    from bridgewalk_env.analysis.stability import baseline_floquet
+
+    assert baseline_floquet("normal", check=False).max_modulus == pytest.approx(BASELINE_FLOQUET, abs=0.002)
+    r = controller_floquet(n_strides=12)  # measured: 0.739, eps/10 0.739, decay 0.66 (speed), 0.79 (random)
+    assert r["check"]["max_modulus_eps_div_10"] == pytest.approx(r["max_modulus"], abs=0.01)
+    # the decay of two walkers over 12 strides is a noisier estimate of the same rate
+    assert r["check"]["decay_rate_speed"] == pytest.approx(r["max_modulus"], abs=0.1)
+    assert r["check"]["decay_rate_random"] == pytest.approx(r["max_modulus"], abs=0.1)
