@@ -69,7 +69,7 @@ of the differencing (``check["decay_rate_speed"]``, ``check["decay_rate_random"]
 
 Validation (docs/experiments.md, "Stability measures"). With zero residual the env's
 loop is the simulator's bit for bit (same walk kernel; a 10 ms hold of a zero residual
-is no hold). Baseline, rigid ground: **0.739** (K = 30: 0.738; K = 2: 0.736, K = 1:
+is no hold). Baseline, rigid ground: **0.739** (K = 6; K = 30: 0.738; K = 2: 0.736, K = 1:
 0.688), against ``baseline_floquet("normal").max_modulus`` = 0.682. The gap is the map,
 not the controller: ``BaselineStepMap`` restarts the simulator at every section, so its
 1 ms substep grid is re-aligned with the section each stride, and on the smooth branch
@@ -80,8 +80,6 @@ strides) contracts at 0.76 (n = 2) … 0.79 (n = 6) per stride; the docs' pertur
 recovery of the simulator's own walk was 0.74. This module measures the walk as the env
 runs it. Its machinery is checked by the decay walkers: over 30 strides a 1e-6 speed
 perturbation follows J_K ⋯ J_1 δ to 3 decimals of log10 (linear regime, no jumps).
-"""
-
 """
 
 from __future__ import annotations
@@ -196,7 +194,7 @@ def _layout(n_modes: int, with_modes: bool, with_memory: bool) -> list[str]:
 
 
 def controller_floquet(controller=None, compliance: float | None = None, gait: str = "normal", *,
-                       n_strides: int = 4, n_settle: int = 8, eps: float = DEFAULT_EPS, check: bool = True,
+                       n_strides: int = 6, n_settle: int = 8, eps: float = DEFAULT_EPS, check: bool = True,
                        decay: bool = True, decay_delta: float = 1e-6, obs_memory: bool | None = None,
                        section_height: float = SECTION_HEIGHT, arm_time: float = ARM_TIME,
                        env_kwargs: dict[str, Any] | None = None, _jacobians: list | None = None) -> dict[str, Any]:
@@ -217,9 +215,11 @@ def controller_floquet(controller=None, compliance: float | None = None, gait: s
     gait : str
         The env's gait.
     n_strides : int
-        Strides K whose Jacobians are multiplied (>= 1). Cost ~ (n_settle + K (1 + check))
-        strides of 2d + 3 walkers; the default (K = 4, check) takes ~15 s, ``n_strides=2,
-        check=False`` ~5 s.
+        Strides K whose Jacobians are multiplied (>= 1). Cost: K strides of 2d (4d with
+        ``check``) + 3 walkers, after n_settle strides of one; on an idle core the default
+        (K = 6, check) takes ~15 s, ``n_strides=2, check=False, decay=False`` ~5 s. The
+        product of any 6 consecutive strides of the baseline gives 0.735 … 0.743, of 4
+        0.72 … 0.75, of 2 0.71 … 0.78, one stride 0.67 … 0.79 (the section-instant offset).
     n_settle : int
         Strides walked from the nominal start before the first section (>= 1).
     eps : float
