@@ -34,7 +34,7 @@ def _mode_at(e, k, deck_phi, nu1, nu2, n1, n2, n3, n4):
     return gy, gx
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def locate(x: float, deck_x0: float, deck_dx: float, n_deck_elements: int) -> tuple[int, float]:
     """Deck element and local coordinate of world abscissa ``x``.
 
@@ -55,7 +55,7 @@ def locate(x: float, deck_x0: float, deck_dx: float, n_deck_elements: int) -> tu
     return e, s - e
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def deck_surface(
     x: float,
     eta: np.ndarray,
@@ -105,7 +105,7 @@ def deck_surface(
     return uy, ux, vy, vx
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def deck_load_add(
     x: float,
     fx: float,
@@ -142,7 +142,7 @@ def deck_load_add(
         p[k] += gx * fx + gy * fy
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def modal_step(eta: np.ndarray, etad: np.ndarray, p: np.ndarray, A_d: np.ndarray, B_d: np.ndarray) -> None:
     """Advance the modal state by one step, in place (exact for p held over the step).
 
@@ -164,7 +164,7 @@ def modal_step(eta: np.ndarray, etad: np.ndarray, p: np.ndarray, A_d: np.ndarray
         etad[i] = A_d[i, 1, 0] * a + A_d[i, 1, 1] * b + B_d[i, 1] * p[i]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def zoh_discretize_into(omega: np.ndarray, zeta: np.ndarray, dt: float, A_d: np.ndarray, B_d: np.ndarray) -> None:
     """Fill ``A_d, B_d`` with the exact ZOH discretisation over ``dt`` (0 ≤ ζ < 1).
 

@@ -48,7 +48,7 @@ OBS_PRIVILEGED = 44
 _F32_BIG = 3.0e38
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _put(out, k, v):
     if v > _F32_BIG:
         v = _F32_BIG

@@ -1,7 +1,16 @@
 """Compiled kernels of the multibody body (paper eqs. 1, 7-10).
 
 All functions are ``numba.njit(cache=True)`` on flat float64 arrays and write into
-arrays the caller owns, so a physics substep allocates nothing.
+arrays the caller owns, so a physics substep allocates nothing (only the convenience
+:func:`kinematics` allocates).
+
+The hot-loop kernels here and in ``sim/``, ``bridge/kernels.py`` and
+``envs/vector_kernel.py`` are compiled with ``_nrt=False`` (numba's option to compile
+without its runtime): otherwise every call between compiled functions increments and
+decrements the reference count of each array it passes — the ``BodyModel`` and
+``Workspace`` tuples hold ~40 — with atomic operations, which cost about half of a
+walking substep (17 → 9.5 µs). Without the runtime a kernel also cannot allocate, so
+the compiler enforces the allocation-free loop.
 
 Notation (paper): q (9) independent coordinates [x2, y2, φ2, ψ1..ψ6]; s (21)
 physical coordinates [x, y, φ] of the COMs of bodies 2..8; R = ∂s/∂q; Ṙq̇ the
@@ -88,16 +97,35 @@ def kinematics(q, qd, parent, anc, pp, cp, phi, phid, pos, vel, J, abias):
         Translational rows of R: ∂(x_b, y_b)/∂q. The angular rows are ``anc``.
     abias : (7, 2) array, written
         Translational part of Ṙq̇ (the angular part is zero).
+
+    The convenience form for callers without a workspace (it allocates cos φ, sin φ);
+    the hot loop calls :func:`position_kinematics` and :func:`velocity_kinematics`.
+    """
+    cphi = np.empty(parent.shape[0])
+    sphi = np.empty(parent.shape[0])
+    position_kinematics(q, parent, anc, pp, cp, phi, pos, J, cphi, sphi)
+    velocity_kinematics(qd, parent, anc, pp, cp, phid, vel, abias, cphi, sphi)
+
+
+@njit(cache=True, _nrt=False)
+def position_kinematics(q, parent, anc, pp, cp, phi, pos, J, cphi, sphi):
+    """The position half of :func:`kinematics`: φ_b, cos φ_b, sin φ_b, COM positions, J.
+
+    Parameters
+    ----------
+    q : (9,) array
+    parent, anc, pp, cp
+        Tree description (module docstring).
+    phi, cphi, sphi : (7,) arrays, written
+        Absolute angles and their cosines and sines (each computed once per body).
+    pos : (7, 2) array, written
+    J : (7, 2, 9) array, written
     """
     nb = parent.shape[0]
+    _body_angles(anc, q, phi)
     for b in range(nb):
-        a = 0.0
-        ad = 0.0
-        for k in range(N_Q):
-            a += anc[b, k] * q[k]
-            ad += anc[b, k] * qd[k]
-        phi[b] = a
-        phid[b] = ad
+        cphi[b] = math.cos(phi[b])
+        sphi[b] = math.sin(phi[b])
     for k in range(N_Q):
         J[0, 0, k] = 0.0
         J[0, 1, k] = 0.0
@@ -105,36 +133,70 @@ def kinematics(q, qd, parent, anc, pp, cp, phi, phid, pos, vel, J, abias):
     J[0, 1, 1] = 1.0
     pos[0, 0] = q[0]
     pos[0, 1] = q[1]
+    for b in range(1, nb):
+        p = parent[b]
+        rpx, rpy, rcx, rcy = _joint_vectors(b, p, pp, cp, cphi, sphi)
+        pos[b, 0] = pos[p, 0] + rpx - rcx
+        pos[b, 1] = pos[p, 1] + rpy - rcy
+        for k in range(N_Q):
+            J[b, 0, k] = J[p, 0, k] - rpy * anc[p, k] + rcy * anc[b, k]
+            J[b, 1, k] = J[p, 1, k] + rpx * anc[p, k] - rcx * anc[b, k]
+
+
+@njit(cache=True, _nrt=False)
+def velocity_kinematics(qd, parent, anc, pp, cp, phid, vel, abias, cphi, sphi):
+    """The velocity half of :func:`kinematics` at the positions of the last
+    :func:`position_kinematics` (its ``cphi``, ``sphi``): φ̇_b, COM velocities, Ṙq̇.
+
+    Parameters
+    ----------
+    qd : (9,) array
+    parent, anc, pp, cp
+        Tree description (module docstring).
+    phid : (7,) array, written
+    vel, abias : (7, 2) arrays, written
+    cphi, sphi : (7,) arrays
+        From :func:`position_kinematics`.
+    """
+    nb = parent.shape[0]
+    _body_angles(anc, qd, phid)
     vel[0, 0] = qd[0]
     vel[0, 1] = qd[1]
     abias[0, 0] = 0.0
     abias[0, 1] = 0.0
     for b in range(1, nb):
         p = parent[b]
-        cpa = math.cos(phi[p])
-        spa = math.sin(phi[p])
-        cb = math.cos(phi[b])
-        sb = math.sin(phi[b])
-        # joint vectors in world axes: parent COM -> joint, child COM -> joint
-        rpx = cpa * pp[b, 0] - spa * pp[b, 1]
-        rpy = spa * pp[b, 0] + cpa * pp[b, 1]
-        rcx = cb * cp[b, 0] - sb * cp[b, 1]
-        rcy = sb * cp[b, 0] + cb * cp[b, 1]
-        pos[b, 0] = pos[p, 0] + rpx - rcx
-        pos[b, 1] = pos[p, 1] + rpy - rcy
+        rpx, rpy, rcx, rcy = _joint_vectors(b, p, pp, cp, cphi, sphi)
         # d(Rot(φ) r)/dφ = perp(Rot r) = (-r_y, r_x)
         vel[b, 0] = vel[p, 0] - rpy * phid[p] + rcy * phid[b]
         vel[b, 1] = vel[p, 1] + rpx * phid[p] - rcx * phid[b]
-        for k in range(N_Q):
-            J[b, 0, k] = J[p, 0, k] - rpy * anc[p, k] + rcy * anc[b, k]
-            J[b, 1, k] = J[p, 1, k] + rpx * anc[p, k] - rcx * anc[b, k]
         wp2 = phid[p] * phid[p]
         wb2 = phid[b] * phid[b]
         abias[b, 0] = abias[p, 0] - rpx * wp2 + rcx * wb2
         abias[b, 1] = abias[p, 1] - rpy * wp2 + rcy * wb2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
+def _body_angles(anc, q, phi):
+    """φ_b = anc[b]·q for every body (φ̇ from q̇ alike)."""
+    for b in range(anc.shape[0]):
+        a = 0.0
+        for k in range(N_Q):
+            a += anc[b, k] * q[k]
+        phi[b] = a
+
+
+@njit(cache=True, inline="always")
+def _joint_vectors(b, p, pp, cp, cphi, sphi):
+    """Joint of body b in world axes: from the parent's COM (rpx, rpy), from b's COM (rcx, rcy)."""
+    rpx = cphi[p] * pp[b, 0] - sphi[p] * pp[b, 1]
+    rpy = sphi[p] * pp[b, 0] + cphi[p] * pp[b, 1]
+    rcx = cphi[b] * cp[b, 0] - sphi[b] * cp[b, 1]
+    rcy = sphi[b] * cp[b, 0] + cphi[b] * cp[b, 1]
+    return rpx, rpy, rcx, rcy
+
+
+@njit(cache=True, _nrt=False)
 def mass_matrix(J, anc, mass, inertia, cols, n_cols, H):
     """H = RᵀMR (eq. 10) for the diagonal M = diag(m, m, I) of every body.
 
@@ -174,7 +236,7 @@ def mass_matrix(J, anc, mass, inertia, cols, n_cols, H):
             H[j, i] = H[i, j]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def passive_rhs(J, abias, mass, gravity, cols, n_cols, rhs):
     """Rᵀ(Q_gravity - M Ṙq̇): the right side of eq. 10 without torques or point forces.
 
@@ -198,7 +260,7 @@ def passive_rhs(J, abias, mass, gravity, cols, n_cols, rhs):
             rhs[k] += J[b, 0, k] * fx + J[b, 1, k] * fy
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def point_kinematics(b, lx, ly, phi, phid, pos, vel, J, anc, jrow):
     """World position, velocity and Jacobian of a point fixed on body ``b``.
 
@@ -217,8 +279,12 @@ def point_kinematics(b, lx, ly, phi, phid, pos, vel, J, anc, jrow):
     -------
     x, y, vx, vy : float
     """
-    c = math.cos(phi[b])
-    s = math.sin(phi[b])
+    return point_kinematics_cs(b, lx, ly, math.cos(phi[b]), math.sin(phi[b]), phid, pos, vel, J, anc, jrow)
+
+
+@njit(cache=True, _nrt=False)
+def point_kinematics_cs(b, lx, ly, c, s, phid, pos, vel, J, anc, jrow):
+    """:func:`point_kinematics` with the body's cos φ_b, sin φ_b given (``c``, ``s``)."""
     rx = c * lx - s * ly
     ry = s * lx + c * ly
     for k in range(N_Q):
@@ -232,7 +298,7 @@ def point_kinematics(b, lx, ly, phi, phid, pos, vel, J, anc, jrow):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def cholesky_solve(A, rhs, L, x):
     """Solve A x = rhs for symmetric positive definite A (n <= 9) without allocating.
 

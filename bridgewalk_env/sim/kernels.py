@@ -43,10 +43,11 @@ from ..human.kernels import (  # noqa: F401  (BodyModel is re-exported for the s
     BodyModel,
     N_Q,
     cholesky_solve,
-    kinematics,
     mass_matrix,
     passive_rhs,
-    point_kinematics,
+    point_kinematics_cs,
+    position_kinematics,
+    velocity_kinematics,
 )
 
 N_CONTACT = 4
@@ -73,6 +74,8 @@ class Workspace(NamedTuple):
 
     phi: np.ndarray
     phid: np.ndarray
+    cphi: np.ndarray  # (7,) cos φ_b of the last position kinematics
+    sphi: np.ndarray  # (7,) sin φ_b
     pos: np.ndarray
     vel: np.ndarray
     J: np.ndarray
@@ -103,7 +106,7 @@ def new_workspace() -> Workspace:
     """Allocate the scratch arrays once."""
     z = np.zeros
     return Workspace(
-        z(N_BODIES), z(N_BODIES), z((N_BODIES, 2)), z((N_BODIES, 2)), z((N_BODIES, 2, N_Q)),
+        z(N_BODIES), z(N_BODIES), z(N_BODIES), z(N_BODIES), z((N_BODIES, 2)), z((N_BODIES, 2)), z((N_BODIES, 2, N_Q)),
         z((N_BODIES, 2)), z((N_Q, N_Q)), z((N_Q, N_Q)), z((N_Q, N_Q)), z(N_Q), z(N_Q),
         z((2, N_Q)), z((N_CONTACT, 2, N_Q)), z((N_CONTACT, 2)), z((N_CONTACT, 2)), z(N_Q),
         z(N_Q), z(N_Q), z(N_Q), z((4, N_Q)), z((4, N_Q)), z(N_CONTACT),
@@ -111,17 +114,25 @@ def new_workspace() -> Workspace:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _body_kinematics(q, qd, m, w):
-    kinematics(q, qd, m.parent, m.anc, m.pp, m.cp, w.phi, w.phid, w.pos, w.vel, w.J, w.abias)
+    position_kinematics(q, m.parent, m.anc, m.pp, m.cp, w.phi, w.pos, w.J, w.cphi, w.sphi)
+    _body_velocities(qd, m, w)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
+def _body_velocities(qd, m, w):
+    """The velocity part of the kinematics; ``w`` holds the position part already."""
+    velocity_kinematics(qd, m.parent, m.anc, m.pp, m.cp, w.phid, w.vel, w.abias, w.cphi, w.sphi)
+
+
+@njit(cache=True, _nrt=False)
 def _contact_kinematics(m, w):
     for c in range(N_CONTACT):
-        x, y, vx, vy = point_kinematics(
-            m.contact_body[c], m.contact_local[c, 0], m.contact_local[c, 1],
-            w.phi, w.phid, w.pos, w.vel, w.J, m.anc, w.jrow,
+        b = m.contact_body[c]
+        x, y, vx, vy = point_kinematics_cs(
+            b, m.contact_local[c, 0], m.contact_local[c, 1],
+            w.cphi[b], w.sphi[b], w.phid, w.pos, w.vel, w.J, m.anc, w.jrow,
         )
         w.cpos[c, 0] = x
         w.cpos[c, 1] = y
@@ -132,23 +143,26 @@ def _contact_kinematics(m, w):
             w.jc[c, 1, k] = w.jrow[1, k]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def assemble(q, qd, tau, surface, m, w, reuse_H=False):
     """Eq. 10 at (q, qd): ``w.H`` = RᵀMR and ``w.rhs`` = Rᵀ(Q − MṘq̇) with gravity, the
     generalised torques ``tau`` (9,) and the contact springs; ``w.spring`` gets each
-    point's spring force. ``reuse_H``: ``w.H`` already holds the mass matrix at ``q``.
+    point's spring force. ``reuse_H``: ``w`` already holds the position kinematics and
+    the mass matrix at ``q`` (only the velocity terms are recomputed).
     Arguments as :func:`accelerations_with_springs`.
     """
-    _body_kinematics(q, qd, m, w)
-    if not reuse_H:
+    if reuse_H:
+        _body_velocities(qd, m, w)
+    else:
+        _body_kinematics(q, qd, m, w)
         mass_matrix(w.J, m.anc, m.mass, m.inertia, m.cols, m.n_cols, w.H)
     passive_rhs(w.J, w.abias, m.mass, m.gravity, m.cols, m.n_cols, w.rhs)
     for k in range(N_Q):
         w.rhs[k] += tau[k]
     for c in range(N_CONTACT):
         b = m.contact_body[c]
-        cb = math.cos(w.phi[b])
-        sb = math.sin(w.phi[b])
+        cb = w.cphi[b]
+        sb = w.sphi[b]
         rx = cb * m.contact_local[c, 0] - sb * m.contact_local[c, 1]
         pen = surface[c, 0] - (w.pos[b, 1] + sb * m.contact_local[c, 0] + cb * m.contact_local[c, 1])
         if pen > 0.0:
@@ -162,7 +176,7 @@ def assemble(q, qd, tau, surface, m, w, reuse_H=False):
             w.spring[c] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def accelerations_with_springs(q, qd, tau, surface, m, w, qdd, reuse_H=False):
     """q̈ under gravity, generalised torques ``tau`` and the contact springs (eq. 10).
 
@@ -178,7 +192,8 @@ def accelerations_with_springs(q, qd, tau, surface, m, w, qdd, reuse_H=False):
         ``w.spring`` receives each point's spring force (N, vertical).
     qdd : (9,) array, written
     reuse_H : bool
-        ``w.H`` already holds the mass matrix at ``q`` (it depends on q only).
+        ``w`` already holds the position kinematics and the mass matrix at ``q`` (they
+        depend on q only).
 
     Returns
     -------
@@ -189,7 +204,7 @@ def accelerations_with_springs(q, qd, tau, surface, m, w, qdd, reuse_H=False):
     return cholesky_solve(w.H, w.rhs, w.L, qdd)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _row_velocity(r, v, w):
     """s_r = j_r·v + offset; contact rows use the point Jacobians, joint rows are ψ̇_j."""
     s = w.row_par[r, 0]
@@ -202,7 +217,7 @@ def _row_velocity(r, v, w):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _potential(v, qd, h, w):
     """Convex objective of step D: ½(v − q̇)ᵀH(v − q̇) + h Σ_r P_r(s_r), P_r' = −f_r."""
     val = 0.0
@@ -218,7 +233,7 @@ def _potential(v, qd, h, w):
     return val
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _set_rows(q, qd, ctrl, surface, m, w):
     """Fill the implicit force rows for this substep (kinematics must be current)."""
     for c in range(N_CONTACT):
@@ -254,7 +269,7 @@ def _set_rows(q, qd, ctrl, surface, m, w):
         w.row_par[r, 4] = ctrl[5, j]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _newton(qd, h, w, frozen):
     """Minimise :func:`_potential` from v = w.v by Newton's method with a backtracking
     (Armijo) line search; on the piecewise-quadratic objective a full step on unchanged
@@ -346,7 +361,7 @@ def _newton(qd, h, w, frozen):
     return iterations
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def dissipate(q, qd, h, ctrl, surface, m, w, frozen=False, kin_ready=False):
     """Step D: backward-Euler velocity update under the implicit force rows.
 
@@ -427,7 +442,7 @@ def dissipate(q, qd, h, ctrl, surface, m, w, frozen=False, kin_ready=False):
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
     """Advance (q, qd) in place by one substep h: D (implicit) then E (RK4).
 
@@ -469,7 +484,7 @@ def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
     for stage in range(4):
         for k in range(N_Q):
             w.vel_stage[stage, k] = w.vs[k]
-        # stage 0 sits at the positions of step D, whose mass matrix is still in w.H
+        # stage 0 sits at the positions of step D, whose kinematics and mass matrix are still in w
         if not accelerations_with_springs(w.qs, w.vs, w.tau, surface, m, w, w.acc[stage], stage == 0):
             return SINGULAR
         for c in range(N_CONTACT):

@@ -35,7 +35,7 @@ CTRL_STATE_SIZE = 2 + 2 * N_CONTACT
 GAIN_ROWS = ("kp", "kd", "u_max", "balance")
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def uff_eval(t, uff, step_time, out):
     """Feed-forward torques (6,) at plan time t from a one-leg stride table.
 
@@ -178,7 +178,7 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
     return OK
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _balance(q, qd, com_vx, force, gains, ctrl):
     """The baseline's balance terms (SIMBICON-style; documented in control/baseline.py).
 
@@ -220,7 +220,7 @@ MIN_SWING_TIME = 0.1
 RESET_WINDOW = 0.3
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _phase_reset(force, m, h, step_time, touchdowns, foot_timer, clock):
     """Event-based phase reset: when a swinging foot lands, the plan clock jumps to the
     planned touchdown time nearest to it (if within ``RESET_WINDOW`` T), so the plan
@@ -248,7 +248,7 @@ def _phase_reset(force, m, h, step_time, touchdowns, foot_timer, clock):
         foot_timer[foot] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _contact_x(q, qd, m, w, px):
     _body_kinematics(q, qd, m, w)
     _contact_kinematics(m, w)
