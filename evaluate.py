@@ -84,16 +84,15 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def floquet(name: str, controller) -> dict | None:
-    """Largest Floquet multiplier of the deterministic nominal walk on rigid ground (stride map)."""
-    from agents.baseline import BaselinePolicy
-    from bridgewalk_env.analysis.stability import baseline_floquet
+    """Largest Floquet multiplier (per stride) of the deterministic nominal walk on rigid ground.
 
-    if isinstance(controller, BaselinePolicy):
-        res = baseline_floquet("normal")
-        return {"max_modulus": res.max_modulus, "max_modulus_check": res.max_modulus_check,
-                "multipliers_abs": [abs(complex(m)) for m in res.multipliers], "section": "right heel strike",
-                "ground": "rigid"}
-    return None  # the env-engine stride map for a learned policy: not built yet (see the README)
+    ``agents.stepmap.controller_floquet``: the closed loop with this controller on the env
+    engine (finite-difference stride Jacobians, product over 6 strides). For a learned
+    policy the float32 observation limits the resolution: read it with its ε/10 check.
+    """
+    from agents.stepmap import controller_floquet
+
+    return controller_floquet(controller)
 
 
 if __name__ == "__main__":
