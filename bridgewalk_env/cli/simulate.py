@@ -67,34 +67,25 @@ def _stand(args):
     return body, summary, traj
 
 
-def _bridge(args):
-    if args.ground != "bridge":
-        if args.compliance is not None or args.first_frequency is not None:
-            raise ValueError("--compliance and --first-frequency need --ground bridge")
-        return None
-    from bridgewalk_env.bridge import Bridge
-
-    bridge = Bridge.default()
-    if args.compliance is not None:
-        bridge = bridge.with_compliance(args.compliance)
-    elif args.first_frequency is not None:
-        bridge = bridge.with_first_frequency(args.first_frequency)
-    return bridge
-
-
 def _walk(args):
+    from bridgewalk_env.sim.man_bridge import ManBridgeSimulator
     from bridgewalk_env.sim.simulator import WalkSimulator
 
     if args.steps < 1:
         raise ValueError(f"--steps must be >= 1, got {args.steps}")
-    bridge = _bridge(args)
-    sim = WalkSimulator(args.gait, bridge=bridge)
+    if args.ground == "bridge":
+        compliance = 1.0 if args.compliance is None else args.compliance
+        sim = ManBridgeSimulator(args.gait, compliance=compliance, first_frequency=args.first_frequency)
+    elif args.compliance is not None or args.first_frequency is not None:
+        raise ValueError("--compliance and --first-frequency need --ground bridge")
+    else:
+        sim = WalkSimulator(args.gait)
     sim.reset(seed=args.seed, perturb=args.perturb)
     out = sim.run(args.steps, record=True)
     traj = out.pop("trajectory")
-    if bridge is not None:
-        out["compliance"] = bridge.compliance
-        out["first_frequency_hz"] = bridge.first_frequency
+    if sim.bridge is not None:
+        out["compliance"] = sim.bridge.compliance
+        out["first_frequency_hz"] = sim.bridge.first_frequency
         out["deck_y_min_m"] = float(traj["deck_y"].min())
     return sim.body, out, traj
 

@@ -11,6 +11,7 @@ from bridgewalk_env.config import default_config_path, load_yaml
 from bridgewalk_env.control.baseline import BalanceGains, BaselineGains, JointGains
 from bridgewalk_env.gait.spline import GaitPlan
 from bridgewalk_env.human import HumanBody, HumanConfig
+from bridgewalk_env.sim.man_bridge import ManBridgeSimulator
 from bridgewalk_env.sim.simulator import WalkSimulator
 
 FEET = ("foot_r", "foot_r", "foot_l", "foot_l")
@@ -80,13 +81,12 @@ def test_standing_person_lowers_the_first_frequency(body):
 
 
 def passive_energy(sim, k):
-    body = sim.body
-    e = body.energy(sim.q, sim.qd)
-    for (x, y) in contact_points(sim):
-        surf = deck_surface(x, sim.eta, sim.etad, *sim._deck[:3])[0] if sim.bridge is not None else 0.0
-        e += 0.5 * k * max(0.0, surf - y) ** 2
+    """Body + contact springs (+ bridge): ManBridgeSimulator.energies() on a bridge."""
     if sim.bridge is not None:
-        e += 0.5 * float(np.sum(sim.etad**2 + (sim.kdata.omega * sim.eta) ** 2))
+        return sim.energies().total
+    e = sim.body.energy(sim.q, sim.qd)
+    for (x, y) in contact_points(sim):
+        e += 0.5 * k * max(0.0, -y) ** 2
     return e
 
 
@@ -102,7 +102,11 @@ def test_coupled_passive_system_conserves_energy_like_the_body_alone():
     limp = BaselineGains(JointGains(0, 0, 0), JointGains(0, 0, 0), JointGains(1, 1, 1), BalanceGains(0, 0, 0))
     drifts = {}
     for ground in ("rigid", "bridge"):
-        sim = WalkSimulator(standing_plan(body), body=body, gains=limp, bridge=bridge if ground == "bridge" else None)
+        if ground == "bridge":
+            sim = ManBridgeSimulator(standing_plan(body), compliance=4.0, bridge=bridge.with_compliance(1.0),
+                                     body=body, gains=limp)
+        else:
+            sim = WalkSimulator(standing_plan(body), body=body, gains=limp)
         sim.uff[:] = 0.0  # no feed-forward either: a passive body
         mid = bridge.deck_x0 + 0.5 * bridge.n_deck_elements * bridge.deck_dx
         sim.reset(x0=mid if ground == "bridge" else 0.0)
@@ -116,3 +120,34 @@ def test_coupled_passive_system_conserves_energy_like_the_body_alone():
         drifts[ground] = np.max(np.abs(np.array(es) - e0)) / (body.weight * 0.3)  # per m g h
     assert drifts["rigid"] < 1e-3, drifts  # the body alone keeps its energy (per m g h)
     assert drifts["bridge"] <= 2.0 * drifts["rigid"] + 1e-4, drifts
+
+
+def test_man_bridge_simulator_reads_the_coupled_state():
+    from bridgewalk_env.sim.man_bridge import ManBridgeSimulator
+
+    sim = ManBridgeSimulator("normal", compliance=16.0)
+    assert sim.bridge.first_frequency == pytest.approx(Bridge.default().first_frequency / 4.0)
+    sim.reset(seed=3, perturb=True)
+    for _ in range(250):  # 2.5 s: on the deck, both feet loading it in turn
+        assert sim.step()
+    pos, _ = sim.body.contact_point_states(sim.q, sim.qd)
+    deck = sim.deck_under_feet()
+    for f, (h, t) in enumerate(((0, 1), (2, 3))):
+        ref = sim.bridge.deck_state(0.5 * (pos[h, 0] + pos[t, 0]), sim.eta, sim.etad)
+        assert deck[f] == pytest.approx([ref.uy, ref.vy], rel=1e-9, abs=1e-15)
+    assert deck[:, 0].min() < 0  # the deck sags under the walker
+    e = sim.energies()
+    assert e.total == pytest.approx(e.human + e.contact + e.bridge)
+    assert e.bridge > 0 and e.contact > 0
+    assert sim.contact_forces[:, 1].sum() > 0  # the deck pushes up on the feet
+    # another compliance from the next reset; bad input refused before anything runs
+    sim.reset(compliance=100.0)
+    assert sim.compliance == 100.0 and not sim.eta.any()
+    with pytest.raises(ValueError, match="compliance"):
+        ManBridgeSimulator("normal", compliance=5000.0)
+    with pytest.raises(ValueError, match="first_frequency"):
+        ManBridgeSimulator("normal", first_frequency=500.0)
+    with pytest.raises(ValueError, match="x0"):
+        sim.reset(x0=sim.deck_end + 1.0)
+    f = ManBridgeSimulator("normal", first_frequency=2.0)
+    assert f.bridge.first_frequency == pytest.approx(2.0)
