@@ -21,7 +21,8 @@ from numba import njit
 
 from .element import hermite_shape
 
-__all__ = ["deck_surface", "deck_load_add", "modal_step", "zoh_discretize_into", "locate"]
+__all__ = ["deck_surface", "deck_load_add", "modal_step", "zoh_discretize_into", "locate", "deck_point",
+           "deck_surface_at", "modal_step_reactions"]
 
 _shape = njit(cache=True, inline="always")(hermite_shape)
 
@@ -92,6 +93,11 @@ def deck_surface(
     if e < 0:
         return 0.0, 0.0, 0.0, 0.0
     nu1, nu2, n1, n2, n3, n4 = _shape(xi, deck_dx)
+    return _surface_sum(e, nu1, nu2, n1, n2, n3, n4, eta, etad, deck_phi)
+
+
+@njit(cache=True, inline="always")
+def _surface_sum(e, nu1, nu2, n1, n2, n3, n4, eta, etad, deck_phi):
     uy = 0.0
     ux = 0.0
     vy = 0.0
@@ -103,6 +109,44 @@ def deck_surface(
         vy += gy * etad[k]
         vx += gx * etad[k]
     return uy, ux, vy, vx
+
+
+@njit(cache=True, _nrt=False)
+def deck_point(x: float, deck_x0: float, deck_dx: float, deck_phi: np.ndarray, shape: np.ndarray) -> int:
+    """Deck element under world abscissa ``x`` and its shape-function values, for a point
+    whose surface and load are both needed (:func:`deck_surface_at`, :func:`modal_step_reactions`).
+
+    Parameters
+    ----------
+    x, deck_x0, deck_dx, deck_phi
+        As :func:`deck_surface`.
+    shape : (6,) array, written
+        ``(Nu1, Nu2, N1, N2, N3, N4)`` at ``x`` (untouched off the deck).
+
+    Returns
+    -------
+    int
+        The element, ``-1`` off the deck.
+    """
+    e, xi = locate(x, deck_x0, deck_dx, deck_phi.shape[0] - 1)
+    if e >= 0:
+        nu1, nu2, n1, n2, n3, n4 = _shape(xi, deck_dx)
+        shape[0] = nu1
+        shape[1] = nu2
+        shape[2] = n1
+        shape[3] = n2
+        shape[4] = n3
+        shape[5] = n4
+    return e
+
+
+@njit(cache=True, _nrt=False)
+def deck_surface_at(e: int, shape: np.ndarray, eta: np.ndarray, etad: np.ndarray,
+                    deck_phi: np.ndarray) -> tuple[float, float, float, float]:
+    """:func:`deck_surface` at a point located by :func:`deck_point` (element ``e``, ``shape``)."""
+    if e < 0:
+        return 0.0, 0.0, 0.0, 0.0
+    return _surface_sum(e, shape[0], shape[1], shape[2], shape[3], shape[4], shape[5], eta, etad, deck_phi)
 
 
 @njit(cache=True, _nrt=False)
@@ -158,10 +202,45 @@ def modal_step(eta: np.ndarray, etad: np.ndarray, p: np.ndarray, A_d: np.ndarray
     B_d : ndarray, shape (n_modes, 2)
     """
     for i in range(eta.shape[0]):
-        a = eta[i]
-        b = etad[i]
-        eta[i] = A_d[i, 0, 0] * a + A_d[i, 0, 1] * b + B_d[i, 0] * p[i]
-        etad[i] = A_d[i, 1, 0] * a + A_d[i, 1, 1] * b + B_d[i, 1] * p[i]
+        _advance_mode(i, eta, etad, p[i], A_d, B_d)
+
+
+@njit(cache=True, inline="always")
+def _advance_mode(i, eta, etad, p, A_d, B_d):
+    a = eta[i]
+    b = etad[i]
+    eta[i] = A_d[i, 0, 0] * a + A_d[i, 0, 1] * b + B_d[i, 0] * p
+    etad[i] = A_d[i, 1, 0] * a + A_d[i, 1, 1] * b + B_d[i, 1] * p
+
+
+@njit(cache=True, _nrt=False)
+def modal_step_reactions(eta: np.ndarray, etad: np.ndarray, A_d: np.ndarray, B_d: np.ndarray,
+                         deck_phi: np.ndarray, elem: np.ndarray, shape: np.ndarray, force: np.ndarray) -> None:
+    """:func:`modal_step` under the reactions of point forces on the deck surface.
+
+    Point ``c`` (located by :func:`deck_point`: element ``elem[c]``, ``shape[c]``) pushes
+    the bridge with ``−force[c]``, where ``force`` is what the deck exerts on the point;
+    the modal force is that of :func:`deck_load_add`, summed over the points in order.
+
+    Parameters
+    ----------
+    eta, etad, A_d, B_d
+        As :func:`modal_step`.
+    deck_phi : ndarray, shape (n_deck_nodes, 3, n_modes)
+    elem : (n_points,) int64 array
+    shape : (n_points, 6) array
+    force : (n_points, 2) array
+        Force (x, y) of the deck on each point, N.
+    """
+    for i in range(eta.shape[0]):
+        p = 0.0
+        for c in range(elem.shape[0]):
+            e = elem[c]
+            if e >= 0:
+                gy, gx = _mode_at(e, i, deck_phi, shape[c, 0], shape[c, 1], shape[c, 2], shape[c, 3],
+                                  shape[c, 4], shape[c, 5])
+                p += gx * -force[c, 0] + gy * -force[c, 1]
+        _advance_mode(i, eta, etad, p, A_d, B_d)
 
 
 @njit(cache=True, _nrt=False)

@@ -305,7 +305,7 @@ def cholesky_solve(A, rhs, L, x):
     Parameters
     ----------
     A : (n, n) array
-        Read only.
+        Read only (only its lower triangle is read).
     rhs : (n,) array
     L : (n, n) array, written
         The Cholesky factor (lower).
@@ -317,6 +317,16 @@ def cholesky_solve(A, rhs, L, x):
     bool
         False if A is not positive definite (or not finite).
     """
+    if not cholesky_factor(A, L):
+        return False
+    cholesky_substitute(L, rhs, x)
+    return True
+
+
+@njit(cache=True, _nrt=False)
+def cholesky_factor(A, L):
+    """The lower Cholesky factor L of A (first half of :func:`cholesky_solve`); False if A
+    is not positive definite."""
     n = A.shape[0]
     for j in range(n):
         d = A[j, j]
@@ -331,6 +341,13 @@ def cholesky_solve(A, rhs, L, x):
             for k in range(j):
                 s -= L[i, k] * L[j, k]
             L[i, j] = s / d
+    return True
+
+
+@njit(cache=True, _nrt=False)
+def cholesky_substitute(L, rhs, x):
+    """x = (L Lᵀ)⁻¹ rhs by forward and back substitution (second half of :func:`cholesky_solve`)."""
+    n = L.shape[0]
     for i in range(n):
         s = rhs[i]
         for k in range(i):
@@ -341,7 +358,6 @@ def cholesky_solve(A, rhs, L, x):
         for k in range(i + 1, n):
             s -= L[k, i] * x[k]
         x[i] = s / L[i, i]
-    return True
 
 
 def empty_workspace() -> dict[str, np.ndarray]:

@@ -37,12 +37,14 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..human.contact import clipped_linear, clipped_linear_potential, damper_force
+from ..human.contact import clipped_linear, damper_force
 from ..human.kernels import (  # noqa: F401  (BodyModel is re-exported for the simulators)
     N_BODIES,
     BodyModel,
     N_Q,
+    cholesky_factor,
     cholesky_solve,
+    cholesky_substitute,
     mass_matrix,
     passive_rhs,
     point_kinematics_cs,
@@ -100,6 +102,17 @@ class Workspace(NamedTuple):
     row_on: np.ndarray  # (N_ROWS,) int64 1 if the row acts this substep
     row_force: np.ndarray  # (N_ROWS,) force of each row at the new velocities
     zones: np.ndarray  # (N_ROWS,) int64 active piece of each row's law
+    row_slope: np.ndarray  # (N_ROWS,) slope f_r' of each row's law at the current iterate
+    row_linear: np.ndarray  # (N_ROWS,) int64 1 if the row's slope entered the factored Newton matrix
+    row_pot: np.ndarray  # (N_ROWS, 4) break points of each row's potential (_set_row_potentials)
+    # scratch of the substep loops (run_surface, sim.walk.walk)
+    surface: np.ndarray  # (4, 3) surface (y, vx, vy) under each contact point
+    force: np.ndarray  # (4, 2) contact force of the last substep
+    u: np.ndarray  # (6,) joint torques of the last substep
+    ctrl: np.ndarray  # (6, 6) joint law rows
+    plan: np.ndarray  # (3, 6) planned ψ, ψ̇, ψ̈
+    deck_e: np.ndarray  # (4,) int64 deck element under each contact point (-1: rigid ground)
+    deck_n: np.ndarray  # (4, 6) its shape-function values
 
 
 def new_workspace() -> Workspace:
@@ -111,6 +124,9 @@ def new_workspace() -> Workspace:
         z((2, N_Q)), z((N_CONTACT, 2, N_Q)), z((N_CONTACT, 2)), z((N_CONTACT, 2)), z(N_Q),
         z(N_Q), z(N_Q), z(N_Q), z((4, N_Q)), z((4, N_Q)), z(N_CONTACT),
         z((N_ROWS, 5)), np.zeros(N_ROWS, dtype=np.int64), z(N_ROWS), np.zeros(N_ROWS, dtype=np.int64),
+        z(N_ROWS), np.zeros(N_ROWS, dtype=np.int64), z((N_ROWS, 4)),
+        z((N_CONTACT, 3)), z((N_CONTACT, 2)), z(N_JOINTS), z((6, N_JOINTS)), z((3, N_JOINTS)),
+        np.zeros(N_CONTACT, dtype=np.int64), z((N_CONTACT, 6)),
     )
 
 
@@ -229,8 +245,43 @@ def _potential(v, qd, h, w):
     for r in range(N_ROWS):
         if w.row_on[r]:
             p = w.row_par[r]
-            val += h * clipped_linear_potential(p[1], p[2], p[3], p[4], _row_velocity(r, v, w))
+            val += h * _row_potential(r, _row_velocity(r, v, w), w)
     return val
+
+
+@njit(cache=True, _nrt=False)
+def _set_row_potentials(w):
+    """Break points of each row's potential for :func:`_row_potential` (after the rows' laws change)."""
+    for r in range(N_ROWS):
+        if not w.row_on[r]:
+            continue
+        c, d, lo, hi = w.row_par[r, 1], w.row_par[r, 2], w.row_par[r, 3], w.row_par[r, 4]
+        k = w.row_pot[r]
+        if d <= 0.0:
+            k[0] = min(max(c, lo), hi)
+            continue
+        s1 = (c - hi) / d  # f = hi below s1
+        s2 = (c - lo) / d  # f = lo above s2
+        k[0] = s1
+        k[1] = s2
+        k[2] = -c * s1 + 0.5 * d * s1 * s1
+        k[3] = -c * s2 + 0.5 * d * s2 * s2
+
+
+@njit(cache=True, _nrt=False)
+def _row_potential(r, s, w):
+    """P_r(s), P_r' = −f_r: :func:`bridgewalk_env.human.contact.clipped_linear_potential` of
+    row r with its break points from :func:`_set_row_potentials` (the same arithmetic, so the
+    same result to the last bit, without two divisions per row and evaluation)."""
+    p = w.row_par[r]
+    k = w.row_pot[r]
+    if p[2] <= 0.0:
+        return -k[0] * s
+    if s < k[0]:
+        return k[2] - p[4] * (s - k[0])
+    if s > k[1]:
+        return k[3] - p[3] * (s - k[1])
+    return -p[1] * s + 0.5 * p[2] * s * s
 
 
 @njit(cache=True, _nrt=False)
@@ -270,12 +321,18 @@ def _set_rows(q, qd, ctrl, surface, m, w):
 
 
 @njit(cache=True, _nrt=False)
-def _newton(qd, h, w, frozen):
+def _newton(qd, h, m, w, frozen):
     """Minimise :func:`_potential` from v = w.v by Newton's method with a backtracking
     (Armijo) line search; on the piecewise-quadratic objective a full step on unchanged
     pieces is exact. Leaves the minimiser in ``w.v`` and the row forces in ``w.row_force``.
     With ``frozen`` the joint velocities v[3:] are held at their values in ``w.v``
     (prescribed joint motion) and only the torso velocities are solved for.
+
+    The Newton matrix depends only on which rows are on their linear piece (slope
+    f_r' = −d_r ≠ 0): while that set is unchanged (typically after a shortened line-search
+    step) the Cholesky factor of the last one is reused, and the matrix is only built when
+    a Newton step is taken (:func:`_newton_matrix`). The potential at the accepted iterate
+    is that of the last line-search trial.
 
     Returns
     -------
@@ -286,14 +343,17 @@ def _newton(qd, h, w, frozen):
     iterations = MAX_NEWTON + 1
     for r in range(N_ROWS):
         w.zones[r] = -9
+    _set_row_potentials(w)
     full_step = False
+    factored = False  # w.L holds the factor for the slopes flagged in w.row_linear
+    phi_v = 0.0  # the potential at w.v, once known
     for it in range(MAX_NEWTON + 1):
-        # −G = −H (v − q̇) + h Σ j_rᵀ f_r(v); Jacobian A = H − h Σ f_r' j_rᵀ j_r
+        # −G = −H (v − q̇) + h Σ j_rᵀ f_r(v)
         same = True
+        reuse = factored
         for i in range(N_Q):
             g = 0.0
             for j in range(N_Q):
-                w.A[i, j] = w.H[i, j]
                 g += w.H[i, j] * (w.v[j] - qd[j])
             w.rhs[i] = -g
         for r in range(N_ROWS):
@@ -304,25 +364,19 @@ def _newton(qd, h, w, frozen):
             zone = 0 if df != 0.0 else (1 if f == p[3] else -1)
             if zone != w.zones[r]:
                 same = False
+            if (df != 0.0) != (w.row_linear[r] == 1):
+                reuse = False
             w.zones[r] = zone
             w.row_force[r] = f
+            w.row_slope[r] = df
             if r < 2 * N_CONTACT:
                 c, axis = r // 2, r % 2
                 for i in range(N_Q):
-                    ji = w.jc[c, axis, i]
-                    w.rhs[i] += h * ji * f
-                    for j in range(N_Q):
-                        w.A[i, j] -= h * df * ji * w.jc[c, axis, j]
+                    w.rhs[i] += h * w.jc[c, axis, i] * f
             else:
-                i = 3 + r - 2 * N_CONTACT
-                w.rhs[i] += h * f
-                w.A[i, i] -= h * df
+                w.rhs[3 + r - 2 * N_CONTACT] += h * f
         if frozen:
             for i in range(3, N_Q):
-                for j in range(N_Q):
-                    w.A[i, j] = 0.0
-                    w.A[j, i] = 0.0
-                w.A[i, i] = 1.0
                 w.rhs[i] = 0.0
         gnorm = 0.0
         for i in range(N_Q):
@@ -336,8 +390,14 @@ def _newton(qd, h, w, frozen):
             # cap reached (an iterate on a kink can flip pieces): every iterate lowered
             # the convex potential, so the last one is kept as the (approximate) solution
             break
-        if not cholesky_solve(w.A, w.rhs, w.L, w.x):
-            return -1
+        if not reuse:
+            _newton_matrix(h, m, w, frozen)
+            if not cholesky_factor(w.A, w.L):
+                return -1
+            for r in range(N_ROWS):
+                w.row_linear[r] = 1 if w.row_on[r] and w.row_slope[r] != 0.0 else 0
+            factored = True
+        cholesky_substitute(w.L, w.rhs, w.x)
         slope = 0.0
         step_size = 0.0
         for k in range(N_Q):
@@ -347,18 +407,53 @@ def _newton(qd, h, w, frozen):
         if step_size < 1e-13:
             iterations = it
             break
-        phi0 = _potential(w.v, qd, h, w)
+        phi0 = phi_v if it > 0 else _potential(w.v, qd, h, w)
         alpha = 1.0
         for _ in range(40):
             for k in range(N_Q):
                 w.vs[k] = w.qs[k] + alpha * w.x[k]
-            if _potential(w.vs, qd, h, w) <= phi0 + 1e-4 * alpha * slope:
+            phi_v = _potential(w.vs, qd, h, w)
+            if phi_v <= phi0 + 1e-4 * alpha * slope:
                 break
             alpha *= 0.5
         full_step = alpha == 1.0
         for k in range(N_Q):
             w.v[k] = w.vs[k]
     return iterations
+
+
+@njit(cache=True, _nrt=False)
+def _newton_matrix(h, m, w, frozen):
+    """The lower triangle of the Newton matrix A = H − h Σ_r f_r' j_r j_rᵀ (all that the
+    Cholesky factorisation reads), from the slopes in ``w.row_slope``. A row on a clamped
+    piece (f_r' = 0) and a contact row's zero columns (the other leg's joints) add exact
+    zeros, so they are skipped."""
+    for i in range(N_Q):
+        for j in range(i + 1):
+            w.A[i, j] = w.H[i, j]
+    for r in range(N_ROWS):
+        df = w.row_slope[r]
+        if not w.row_on[r] or df == 0.0:
+            continue
+        if r < 2 * N_CONTACT:
+            c, axis = r // 2, r % 2
+            b = m.contact_body[c]
+            for a in range(m.n_cols[b]):
+                i = m.cols[b, a]
+                ji = w.jc[c, axis, i]
+                for a2 in range(a + 1):  # cols ascend: j <= i
+                    j = m.cols[b, a2]
+                    w.A[i, j] -= h * df * ji * w.jc[c, axis, j]
+        else:
+            i = 3 + r - 2 * N_CONTACT
+            w.A[i, i] -= h * df
+    if frozen:
+        for i in range(3, N_Q):
+            for j in range(i):
+                w.A[i, j] = 0.0
+            w.A[i, i] = 1.0
+            for j in range(i + 1, N_Q):
+                w.A[j, i] = 0.0
 
 
 @njit(cache=True, _nrt=False)
@@ -414,7 +509,7 @@ def dissipate(q, qd, h, ctrl, surface, m, w, frozen=False, kin_ready=False):
         w.row_force[r] = 0.0
     total = 0
     for _ in range(MAX_NORMAL_PASSES):
-        it = _newton(qd, h, w, frozen)
+        it = _newton(qd, h, m, w, frozen)
         if it < 0:
             return -1
         total += it
@@ -503,7 +598,7 @@ def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
     return OK
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean):
     """n substeps on a surface of constant height and velocity under a held joint law (eq. 13).
 
@@ -529,8 +624,7 @@ def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean):
     int
         OK, or the status of the first failing substep.
     """
-    force = np.zeros((N_CONTACT, 2))
-    u = np.zeros(N_JOINTS)
+    force, u = w.force, w.u
     grf[:, :] = 0.0
     u_mean[:] = 0.0
     for i in range(n):

@@ -9,7 +9,7 @@ One call advances ``n`` physics substeps. Per substep:
    terms of the baseline, plus the residual torque — clipped at the torque limits, and
    the body substep (:func:`bridgewalk_env.sim.kernels.substep`);
 3. the contact forces, equal and opposite, onto the deck as modal loads
-   (:func:`deck_load_add`), and the exact modal step of the bridge.
+   (:func:`modal_step_reactions`), and the exact modal step of the bridge.
 
 Rigid ground is the same loop with a bridge of zero modes.
 """
@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..bridge.kernels import deck_load_add, deck_surface, modal_step
+from ..bridge.kernels import deck_point, deck_surface, deck_surface_at, modal_step_reactions
 from ..gait.spline import plan_eval
 from .kernels import N_CONTACT, N_JOINTS, OK, _body_kinematics, _contact_kinematics, substep
 
@@ -62,7 +62,7 @@ def uff_eval(t, uff, step_time, out):
             out[3 * leg + j] = (1.0 - f) * uff[i0, j] + f * uff[i1, j]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, touchdowns, ctrl_state,
          deck_x0, deck_dx, deck_phi, A_d, B_d, eta, etad, m, w, grf, u_mean, deck_y):
     """Advance the walker (and the bridge) by n substeps.
@@ -112,15 +112,8 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
     total_mass = 0.0
     for b in range(m.mass.shape[0]):
         total_mass += m.mass[b]
-    surface = np.zeros((N_CONTACT, 3))
-    force = np.zeros((N_CONTACT, 2))
-    px = np.zeros(N_CONTACT)
-    ctrl = np.zeros((6, 6))
-    psi = np.zeros(N_JOINTS)
-    psid = np.zeros(N_JOINTS)
-    psidd = np.zeros(N_JOINTS)
-    u = np.zeros(N_JOINTS)
-    p = np.zeros(n_modes)
+    surface, force, ctrl, u = w.surface, w.force, w.ctrl, w.u
+    psi, psid, psidd = w.plan[0], w.plan[1], w.plan[2]
     foot_timer = ctrl_state[0:2]
     for c in range(N_CONTACT):
         force[c, 0] = ctrl_state[2 + 2 * c]
@@ -129,10 +122,12 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
     u_mean[:] = 0.0
     for i in range(n):
         t = clock[0]
-        # 1. surface under each contact point (kinematics at the substep start)
-        _contact_x(q, qd, m, w, px)
+        # 1. surface under each contact point (kinematics at the substep start); the
+        #    deck element and shape values are kept for the point's load in step 3
+        _contact_state(q, qd, m, w)
         for c in range(N_CONTACT):
-            uy, ux, vy, vx = deck_surface(px[c], eta, etad, deck_x0, deck_dx, deck_phi)
+            w.deck_e[c] = deck_point(w.cpos[c, 0], deck_x0, deck_dx, deck_phi, w.deck_n[c])
+            uy, ux, vy, vx = deck_surface_at(w.deck_e[c], w.deck_n[c], eta, etad, deck_phi)
             surface[c, 0] = uy
             surface[c, 1] = vx
             surface[c, 2] = vy
@@ -150,16 +145,12 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
         for b in range(m.mass.shape[0]):
             com_vx += m.mass[b] * w.vel[b, 0]
         _balance(q, qd, com_vx / total_mass, force, gains, ctrl)
-        status = substep(q, qd, ctrl, h, surface, m, w, force, u, True)  # _contact_x did the kinematics
+        status = substep(q, qd, ctrl, h, surface, m, w, force, u, True)  # _contact_state did the kinematics
         if status != OK:
             return status
         # 3. the contact forces back onto the deck, and the bridge step
         if n_modes > 0:
-            for k in range(n_modes):
-                p[k] = 0.0
-            for c in range(N_CONTACT):
-                deck_load_add(px[c], -force[c, 0], -force[c, 1], deck_x0, deck_dx, deck_phi, p)
-            modal_step(eta, etad, p, A_d, B_d)
+            modal_step_reactions(eta, etad, A_d, B_d, deck_phi, w.deck_e, w.deck_n, force)
         clock[0] = t + h
         _phase_reset(force, m, h, step_time, touchdowns, foot_timer, clock)
         for c in range(N_CONTACT):
@@ -170,9 +161,9 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
     for c in range(N_CONTACT):
         ctrl_state[2 + 2 * c] = force[c, 0]
         ctrl_state[3 + 2 * c] = force[c, 1]
-    _contact_x(q, qd, m, w, px)
+    _contact_state(q, qd, m, w)
     for foot in range(2):
-        xa = 0.5 * (px[2 * foot] + px[2 * foot + 1])
+        xa = 0.5 * (w.cpos[2 * foot, 0] + w.cpos[2 * foot + 1, 0])
         uy, ux, vy, vx = deck_surface(xa, eta, etad, deck_x0, deck_dx, deck_phi)
         deck_y[foot] = uy
     return OK
@@ -249,8 +240,7 @@ def _phase_reset(force, m, h, step_time, touchdowns, foot_timer, clock):
 
 
 @njit(cache=True, _nrt=False)
-def _contact_x(q, qd, m, w, px):
+def _contact_state(q, qd, m, w):
+    """Body and contact-point kinematics at (q, qd) into ``w``."""
     _body_kinematics(q, qd, m, w)
     _contact_kinematics(m, w)
-    for c in range(N_CONTACT):
-        px[c] = w.cpos[c, 0]
