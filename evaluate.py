@@ -71,14 +71,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"evaluating {name} ...", flush=True)
         results[name] = stability_margin(controller, settings)
         results[name]["floquet"] = None if args.no_floquet else floquet(name, controller)
-        crit = results[name]["critical_compliance"]
-        print(f"  critical compliance: {crit if crit is None else f'{crit:.4g}'} "
+        crit = results[name]["critical_compliance_lower_bound"]
+        print(f"  critical compliance: {'none' if crit is None else f'{crit:.4g}'} "
               f"({results[name]['search']['status']}); rigid {results[name]['rigid']['success_rate']:.2f}, "
               f"10 Hz bridge {results[name]['nominal']['success_rate']:.2f}", flush=True)
     report = write_report(out, results, asdict(settings),
                           {"model": str(model_path) if model_path else None})
     if report["margin_ratio"] is not None:
         print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
+    elif report["margin_ratio_lower_bound"] is not None:
+        print(f"margin ratio learned / baseline: > {report['margin_ratio_lower_bound']:.2f} "
+              "(the learned policy passes the whole compliance grid)")
     print(f"report: {out / 'report.json'}")
     return 0
 

@@ -296,7 +296,8 @@ def stability_margin(controller: Controller, settings: MarginSettings | None = N
     -------
     dict
         ``critical_compliance`` (None when not found in the range; see ``search.status``),
-        ``critical_first_frequency`` (Hz), ``search`` (the full
+        ``critical_first_frequency`` (Hz), ``critical_compliance_lower_bound`` (the critical
+        compliance, or c_max when every grid point passes; None below the range), ``search`` (the full
         :class:`~bridgewalk_env.analysis.stability.SuccessRateSearch`), ``rigid`` and
         ``nominal`` (c = 1) summaries, ``per_compliance`` (every evaluated compliance,
         ascending, :func:`summarise_compliance`).
@@ -321,6 +322,9 @@ def stability_margin(controller: Controller, settings: MarginSettings | None = N
     crit = search.critical_compliance
     f1 = nominal_bridge().with_compliance(crit).first_frequency if crit else None
     per_c = [summarise_compliance(cache[c]) for c in sorted(cache) if c != s.rigid_compliance]
-    return {"critical_compliance": crit, "critical_first_frequency": f1, "search": search.to_dict(),
+    # passing the whole grid: the critical compliance lies beyond c_max (a lower bound only)
+    lower = crit if crit else (s.c_max if search.status == "above_range" else None)
+    return {"critical_compliance": crit, "critical_first_frequency": f1, "critical_compliance_lower_bound": lower,
+            "search": search.to_dict(),
             "rigid": summarise_compliance(cache[s.rigid_compliance]),
             "nominal": summarise_compliance(cache[NOMINAL_COMPLIANCE]), "per_compliance": per_c}

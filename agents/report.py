@@ -57,6 +57,10 @@ def write_report(out: Path, controllers: Mapping[str, dict[str, Any]], settings:
     base = controllers.get("baseline", {}).get("critical_compliance")
     learned = controllers.get("learned", {}).get("critical_compliance")
     report["margin_ratio"] = learned / base if base and learned else None
+    # a controller that passes the whole grid has a critical compliance beyond c_max: the
+    # ratio is then only bounded from below
+    lower = controllers.get("learned", {}).get("critical_compliance_lower_bound")
+    report["margin_ratio_lower_bound"] = (lower or learned) / base if base and (lower or learned) else None
     rows = []
     for name, res in controllers.items():
         for entry in [res["rigid"], *res["per_compliance"]]:
@@ -77,7 +81,9 @@ def _plot(path: Path, controllers: Mapping[str, dict[str, Any]], settings: Mappi
         c = np.array([e["compliance"] for e in pc])
         f_nominal = pc[0]["first_frequency"] * np.sqrt(pc[0]["compliance"])
         crit = res["critical_compliance"]
-        label = f"{name}: critical c = {crit:.3g}" if crit else f"{name}: {res['search']['status']}"
+        low = res.get("critical_compliance_lower_bound")
+        label = (f"{name}: critical c = {crit:.3g}" if crit else
+                 f"{name}: critical c > {low:.3g} (passes the whole grid)" if low else f"{name}: {res['search']['status']}")
         axes[0].plot(c, [e["success_rate"] for e in pc], "o-", color=f"C{k}", ms=3.5, label=label)
         if crit:
             for ax in axes:

@@ -62,14 +62,17 @@ class RewardConfig:
 class RenderConfig:
     width: int = 720
     height: int = 480
-    deflection_scale: float = 100.0
+    deflection_scale: float | None = None
+    """Deck deflection drawn this many times larger; None: per compliance, a round factor
+    (1, 2, 5 x 10^k, at least 1) that draws the walker's static midspan sag as ~10 cm."""
     window: float = 4.0
 
     def __post_init__(self) -> None:
         for name in ("width", "height"):
             if getattr(self, name) < 16:
                 raise ConfigError(f"{name} must be >= 16 px, got {getattr(self, name)}")
-        check_positive("deflection_scale", self.deflection_scale)
+        if self.deflection_scale is not None:
+            check_positive("deflection_scale", self.deflection_scale)
         check_positive("window", self.window)
 
 

@@ -39,6 +39,7 @@ class Renderer:
         self.batch = batch
         self.config = config
         self.human = human
+        self._sag_per_compliance: float | None = None
         dpi = 100
         if human:
             import matplotlib.pyplot as plt
@@ -78,10 +79,27 @@ class Renderer:
         self.text = self.ax.text(0.01, 0.97, "", transform=self.ax.transAxes, va="top", fontsize=8,
                                  family="monospace")
 
+    def scale(self, compliance: float) -> float:
+        """Drawing factor of the deck deflection: the configured one, or per compliance
+        a round factor (>= 1) that draws the walker's static midspan sag as ~10 cm."""
+        if self.config.deflection_scale is not None:
+            return float(self.config.deflection_scale)
+        if self._sag_per_compliance is None:
+            from .batch import nominal_bridge
+
+            bridge = nominal_bridge()
+            mid = bridge.deck_x0 + 0.5 * bridge.span
+            w = bridge.static_deflection(mid, 0.0, -self.batch.body.weight, reduced=True)
+            self._sag_per_compliance = float(-(bridge.deck_interpolation(mid) @ w)[1])
+        from ..experiments.common import nice_scale
+
+        return max(1.0, nice_scale(self._sag_per_compliance * compliance, target=0.1))
+
     def frame(self, i: int = 0) -> np.ndarray:
         """The current state of walker i as an (height, width, 3) uint8 array."""
-        b, cfg = self.batch, self.config
-        scale = cfg.deflection_scale
+        b = self.batch
+        cfg = self.config
+        scale = self.scale(float(b.compliance[i]))
         _, y = b.deck_profile(i)
         ys = scale * y
         self.deck_full.set_ydata(ys)

@@ -42,5 +42,5 @@ reward:
 render:
   width: 720              # px
   height: 480             # px
-  deflection_scale: 100.0 # -; deck deflection drawn this many times larger (0.1 mm at c = 1, ~2 mm at c = 16 under a walker)
+  deflection_scale: null  # -; deck deflection drawn x this; null = per compliance, the walker's static sag drawn as ~10 cm (x500 at c = 1, x2 at c = 400)
   window: 4.0             # m; width of the view following the walker

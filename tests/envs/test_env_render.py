@@ -43,3 +43,25 @@ def test_record_video_writes_a_file(tmp_path, env):
         rec.step(np.zeros(6, np.float32))
     rec.close()
     assert list((tmp_path / "video").glob("*.mp4"))
+
+
+def test_automatic_deflection_scale_draws_the_sag_at_about_10_cm():
+    import gymnasium as gym
+
+    from bridgewalk_env.envs.batch import nominal_bridge
+
+    env = gym.make("BridgeWalk-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    env.render()
+    r = env.unwrapped._renderer
+    bridge = nominal_bridge()
+    mid = bridge.deck_x0 + 0.5 * bridge.span
+    w = bridge.static_deflection(mid, 0.0, -r.batch.body.weight)  # full FEM, independent of the renderer's
+    sag1 = -(bridge.deck_interpolation(mid) @ w)[1]
+    for c in (1.0, 16.0, 400.0):
+        drawn = r.scale(c) * sag1 * c
+        assert r.scale(c) >= 1.0 and 0.04 <= drawn <= 0.11, (c, r.scale(c), drawn)
+    fixed = gym.make("BridgeWalk-v0", render_mode="rgb_array", render={"deflection_scale": 7.0})
+    fixed.reset(seed=0)
+    fixed.render()
+    assert fixed.unwrapped._renderer.scale(400.0) == 7.0
