@@ -2,11 +2,13 @@
 
     python benchmarks/bench_walk_bridge.py [--gait normal] [--repeat 3]
 
-Prints, for the control steps the experiments use (2 ms, deck acceleration resolved)
-and the env's (10 ms): the bare simulator (``sim.step()`` loop, no recording) and the
-experiment crossing runner with and without its record (deck acceleration at midspan
-and under the walker every control step). Each figure is the best of ``--repeat``
-crossings of the nominal bridge (the first, compiling/loading run is not counted).
+Prints the compiled walk kernel alone (µs per 1 ms substep: one call per simulated
+second, so no per-call Python work), then, for the control steps the experiments use
+(2 ms, deck acceleration resolved) and the env's (10 ms): the bare simulator
+(``sim.step()`` loop, no recording) and the experiment crossing runner with and without
+its record (deck acceleration at midspan and under the walker every control step).
+Each figure is the best of ``--repeat`` runs on the nominal bridge (the first,
+compiling/loading run is not counted).
 """
 
 from __future__ import annotations
@@ -14,7 +16,30 @@ from __future__ import annotations
 import argparse
 import time
 
+import numpy as np
+
 from bridgewalk_env.experiments.common import CrossingSettings, make_bridge, make_simulator, run_crossing
+from bridgewalk_env.sim.kernels import OK
+from bridgewalk_env.sim.walk import walk
+
+
+def kernel_us(sim, seconds: int = 10) -> float:
+    """Wall µs per physics substep of :func:`walk` alone, one call per simulated second."""
+    sim.reset()
+    n = int(round(1.0 / sim.dt))
+    kd = sim.kdata
+    q, qd, clock, cs, eta, etad = (a.copy() for a in (sim.q, sim.qd, sim.clock, sim.ctrl_state, sim.eta, sim.etad))
+    grf, u, deck_y = np.zeros((4, 2)), np.zeros(6), np.zeros(2)
+    done = 0
+    t0 = time.perf_counter()
+    for _ in range(seconds):
+        status = walk(q, qd, clock, n, sim.dt, sim.breaks, sim.coefs, sim.plan.step_time, sim.uff, sim.gain_array,
+                      np.zeros(6), sim.touchdowns, cs, kd.deck_x0, kd.deck_dx, kd.deck_phi, kd.A_d, kd.B_d,
+                      eta, etad, sim.body.tree, sim.work, grf, u, deck_y)
+        if status != OK:
+            break
+        done += n
+    return 1e6 * (time.perf_counter() - t0) / max(done, 1)
 
 
 def bare(sim, t_end: float) -> float:
@@ -38,6 +63,10 @@ def main() -> None:
     a = ap.parse_args()
     bridge = make_bridge(1.0)
     print(f"gait {a.gait}, default bridge f1 = {bridge.first_frequency:.2f} Hz, {bridge.n_modes} modes, dt = 1 ms")
+    sim = make_simulator(a.gait, bridge, CrossingSettings())
+    kernel_us(sim, 1)  # warm-up
+    print(f"walk kernel alone: {min(kernel_us(sim) for _ in range(a.repeat)):.2f} us per substep "
+          "(10 s of the crossing, one call per simulated second)")
     for ctrl_dt in (0.002, 0.01):
         s = CrossingSettings(ctrl_dt=ctrl_dt)
         sim = make_simulator(a.gait, bridge, s)
