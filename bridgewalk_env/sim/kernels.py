@@ -244,7 +244,6 @@ def _potential(v, qd, h, w):
         val += 0.5 * (v[i] - qd[i]) * hi
     for r in range(N_ROWS):
         if w.row_on[r]:
-            p = w.row_par[r]
             val += h * _row_potential(r, _row_velocity(r, v, w), w)
     return val
 
