@@ -1,13 +1,12 @@
 """Random actions across the compliance range: no exception, nothing non-finite."""
 
 import numpy as np
-import pytest
 
 from bridgewalk_env.envs.bridgewalk import BridgeWalkEnv
 
 
 def _hammer(n_steps: int, seed: int) -> dict:
-    env = BridgeWalkEnv(privileged=True, randomization={"low": 1.0, "high": 64.0})
+    env = BridgeWalkEnv(privileged=True)  # the default compliance range, c in [1, 1000]
     rng = np.random.default_rng(seed)
     obs, info = env.reset(seed=seed)
     episodes, successes, compliances = 1, 0, [info["compliance"]]
@@ -30,12 +29,12 @@ def _hammer(n_steps: int, seed: int) -> dict:
 
 
 def test_random_actions_fast():
-    out = _hammer(2_000, seed=0)
+    out = _hammer(3_500, seed=0)  # > one 3000-step episode: at least one reset
     assert out["episodes"] >= 2
 
 
-@pytest.mark.slow
 def test_random_actions_1e5_steps():
+    """~15 s since the kernel work of issue 6 (it was marked slow before)."""
     out = _hammer(100_000, seed=1)
     c = out["compliance"]
-    assert c.min() < 2.0 and c.max() > 32.0  # the whole range was visited
+    assert c.min() < 3.0 and c.max() > 300.0  # the range was visited from stiff to very soft
