@@ -46,6 +46,18 @@ class GaitTemplate:
         Peak lift of the swinging ankle above its stance height, m.
     stance_knee : float
         Knee flexion of the leg that sets the hip height, rad (> 0).
+    hip_harmonics : int or None
+        Harmonics per stride kept in the hip-height curve (None: ``HIP_HARMONICS_PER_SWING``
+        per swing window).
+    lift_peak : float
+        Swing phase in (0, 1) at which the ankle lift peaks (0.5: mid-swing).
+    smooth_descent : bool
+        The swinging ankle's height goes from lift-off to landing height on a smoothstep
+        (zero vertical speed at touchdown) instead of a straight line.
+    bob_scale : float
+        The smoothed hip-height curve's variation about its mean is scaled by this before
+        it is lowered to reach (1: as smoothed; > 1 a larger vertical bob, straighter
+        mid-stance knees).
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -55,6 +67,10 @@ class GaitTemplate:
     toe_rocker: float
     lift: float
     stance_knee: float
+    hip_harmonics: int | None = None
+    lift_peak: float = 0.5
+    smooth_descent: bool = False
+    bob_scale: float = 1.0
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -74,7 +90,8 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     cfg = from_mapping(_TemplateConfig, raw, f"gait.{name}")
     deg = np.radians
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
-                       cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg))
+                       cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
+                       cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale)
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -96,6 +113,10 @@ class _TemplateConfig:
     toe_rocker: float
     lift: float
     stance_knee_deg: float
+    hip_harmonics: int | None = None
+    lift_peak: float = 0.5
+    smooth_descent: bool = False
+    bob_scale: float = 1.0
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -113,6 +134,10 @@ class _TemplateConfig:
         check_range("toe_rocker", self.toe_rocker, 0.0, 0.4)
         check_range("lift", self.lift, 0.0, 0.3)
         check_range("stance_knee_deg", self.stance_knee_deg, 0.0, 60.0)
+        check_range("bob_scale", self.bob_scale, 0.0, 5.0)
+        check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
+        if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
+            raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
 
 
 def _smooth(s):
@@ -145,7 +170,10 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
             p_start = _rocker_ankle(toe, tpl.toe_pitch, x0, cfg.ankle_height)
             p_end = _rocker_ankle(heel, tpl.heel_pitch, x0 + adv * a, cfg.ankle_height)
             ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * _smooth(u)
-            ankle[i, 1] = p_start[1] + (p_end[1] - p_start[1]) * u + tpl.lift * np.sin(np.pi * u) ** 2
+            descent = _smooth(u) if tpl.smooth_descent else u
+            # lift: sin² bump with its peak moved to lift_peak (u ** p = ½ there)
+            bump = np.sin(np.pi * u ** (np.log(0.5) / np.log(tpl.lift_peak))) ** 2
+            ankle[i, 1] = p_start[1] + (p_end[1] - p_start[1]) * descent + tpl.lift * bump
             pitch[i] = tpl.toe_pitch + (tpl.heel_pitch - tpl.toe_pitch) * _smooth(u)
             continue
         # stance: time since the last landing and until the next lift-off
@@ -211,8 +239,10 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_l
     # the stance legs' limit switches between legs when a foot lands: keep the low
     # harmonics (two per footstep) and lower the curve until every stance leg reaches
     spec = np.fft.rfft(y_hip)
-    spec[HIP_HARMONICS_PER_SWING * len(tpl.swings) + 1:] = 0.0
+    keep = tpl.hip_harmonics if tpl.hip_harmonics is not None else HIP_HARMONICS_PER_SWING * len(tpl.swings)
+    spec[keep + 1:] = 0.0
     smooth = np.fft.irfft(spec, n)
+    smooth = smooth.mean() + tpl.bob_scale * (smooth - smooth.mean())
     y_hip = smooth - max(0.0, float(np.max(smooth - y_hip)))
     hip = np.column_stack([x_hip, y_hip])
     ankle, pitch = feet[0]

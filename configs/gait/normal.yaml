@@ -10,4 +10,16 @@ toe_pitch_deg: -50.0     # foot heel-up at toe-off (≈ 15-20° plantarflexion o
 heel_rocker: 0.06        # stride phase from heel strike to foot flat (loading response ≈ 0-10 %)
 toe_rocker: 0.18         # heel-off (≈ 42 %) to toe-off (60 %)
 lift: 0.06               # m, peak ankle lift in swing (toe clearance ≈ 1-2 cm)
-stance_knee_deg: 8.0     # knee flexion of the leg carrying the hip (mid-stance ≈ 5-15°)
+stance_knee_deg: 4.0     # knee flexion of the leg carrying the hip: heel strike ≈ 0-5° (Perry; DATA.md)
+# hip height: one bob per footstep (the fundamental only: 2 harmonics per stride), its
+# variation scaled 1.5x before it is lowered to reach: ≈ 30 mm peak to peak (COM bob of
+# slow walking ≈ 3-5 cm, Winter), so the stance knee flexes ≈ 17° in loading response
+# (DATA.md: 15-20°) and straightens to ≈ 10° in mid-stance instead of staying at ≈ 21°
+hip_harmonics: 2
+bob_scale: 1.5
+# swing: the ankle lift peaks early (u = 0.35; the foot clears in early swing while the
+# knee flexes) and the ankle descends onto the heel on a smoothstep (no vertical speed at
+# touchdown): late-swing hip flexion 38 -> 32° (DATA.md: 20-30° at heel strike) and the
+# planned heel strike 1.97 -> 1.61 body weights under inverse dynamics
+lift_peak: 0.35
+smooth_descent: true
