@@ -155,3 +155,49 @@ def test_tiny_de_run_is_reproducible(body):
     np.testing.assert_array_equal(p1.parameters, p2.parameters)
     assert r1["J_optimised"] <= r1["J_initial"] + 1e-12
     assert {"J_initial", "J_optimised", "settings", "weights", "evaluations"} <= set(r1)
+
+
+def test_template_swing_options(body, tmp_path):
+    """The swing-lift peak moves to ``lift_peak`` and ``smooth_descent`` lands the ankle
+    with no vertical speed; defaults (0.5, straight descent) keep the old template."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import _foot_path, load_template
+
+    raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
+    tau = np.linspace(0.6, 1.0, 4001)[1:-1]  # the right leg's swing
+    paths = {}
+    for name, over in {"old": dict(lift_peak=0.5, smooth_descent=False),
+                       "new": dict(lift_peak=0.35, smooth_descent=True)}.items():
+        p = tmp_path / f"{name}.yaml"
+        p.write_text(yaml.safe_dump({**raw, **over}))
+        tpl, st = load_template("normal", p)
+        paths[name] = _foot_path(tpl, tau, body, st["step_length"])[0]
+    u = (tau - 0.6) / 0.4
+    dy = np.gradient(paths["old"][:, 1], tau)
+    assert dy[-1] < -0.1  # straight descent: lands moving down (per unit stride phase)
+    dy = np.gradient(paths["new"][:, 1], tau)
+    assert abs(dy[-1]) < 0.01 * abs(dy).max()  # smooth descent: no vertical speed at touchdown
+    # the lift bump peaks at lift_peak: the ankle is highest before mid-swing
+    assert u[np.argmax(paths["new"][:, 1])] < 0.45 < u[np.argmax(paths["old"][:, 1])] + 0.1
+    bad = tmp_path / "bad.yaml"
+    for key, value in (("lift_peak", 1.0), ("bob_scale", -1.0), ("hip_harmonics", 0)):
+        bad.write_text(yaml.safe_dump({**raw, key: value}))
+        with pytest.raises(ValueError, match=key):
+            load_template("normal", bad)
+
+
+def test_normal_template_flexes_the_knee_in_loading_response(body):
+    """The normal template: knee ≈ 0-5° flexed at heel strike, 15-20° in loading response,
+    straighter again in mid-stance; hip flexion at most ≈ 30-35° (DATA.md)."""
+    from bridgewalk_env.gait.template import load_template, template_angles
+
+    tpl, st = load_template("normal")
+    tau, psi, _ = template_angles(tpl, body, st["step_time"], st["step_length"], 400)
+    hip, knee, _ = np.degrees(psi).T
+    assert -6 <= knee[0] <= 0  # heel strike at tau = 0
+    lr = knee[tau < 0.2].min()
+    assert -22 <= lr <= -14
+    assert knee[(tau > 0.2) & (tau < 0.35)].max() > lr + 5  # extends again in mid-stance
+    assert hip.max() <= 35
