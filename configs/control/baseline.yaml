@@ -7,14 +7,16 @@
 # nominal start and 3 seeded perturbed starts, x footstep-length factor x soft-landing
 # factor; DE seed 0, popsize 6, 12 generations, started from the previous gains), with
 # the world-frame swing-hip rate reference.
+# normal: re-tuned for the revised normal plan (gait-normative branch): two rounds of
+# popsize 6 x 12 generations (DE seeds 0 then 1), the first started from the previous gains.
 normal:
-  kp: {hip: 697.7, knee: 710.2, ankle: 384.6}        # N m/rad
-  kd: {hip: 90.61, knee: 8.098, ankle: 8.707}        # N m s/rad
+  kp: {hip: 579.9, knee: 397.1, ankle: 293.8}        # N m/rad
+  kd: {hip: 11.48, knee: 114.0, ankle: 11.76}        # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 397.1            # N m/rad: torso pitch held upright through the loaded hips
-    torso_kd: 8.710            # N m s/rad
-    swing_velocity_gain: 0.348 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
+    torso_kp: 280.9            # N m/rad: torso pitch held upright through the loaded hips
+    torso_kd: 119.4            # N m s/rad
+    swing_velocity_gain: 0.002301 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
   kp: {hip: 267.1, knee: 1134.1, ankle: 760.4}
   kd: {hip: 48.69, knee: 64.75, ankle: 54.06}

@@ -62,11 +62,12 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
     assert max(np.abs(lowest)) < 0.02  # m
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 4): the optimised plans flex the hip to 42-47 deg, "
-                   "above the normative 30-35 deg peak; the template/plan must be revised")
-def test_normative_joint_ranges(body):
-    """Joint angles of the normal gait lie in the normative ranges of slow walking (DATA.md)."""
-    plan = load_gait("normal")
+@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
+    strict=True, reason="open (issue 4): the legs-together plan flexes the hip to 47 deg, above the "
+    "normative 30-35 deg peak; its template has not been revised like the normal one"))])
+def test_normative_joint_ranges(body, name):
+    """Joint angles of the shipped plans lie in the normative ranges of slow walking (DATA.md)."""
+    plan = load_gait(name)
     psi = np.degrees(plan.evaluate(np.linspace(0, plan.period, 400))[0][:, :3])
     hip, knee, ankle = psi.T
     assert 15 <= hip.max() <= 40 and -25 <= hip.min() <= -3  # flexion ~20-30, extension ~10

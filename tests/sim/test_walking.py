@@ -31,8 +31,9 @@ def test_most_perturbed_starts_complete(sim):
     assert done >= 5
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 4): heel strikes peak at 1.8-1.9 body weights "
-                   "(walking: 1.2-1.5), and legs-together walks 13 % faster than planned")
+@pytest.mark.xfail(strict=True, reason="open (issue 4): heel strikes peak at 2.2 (normal) / 1.9 "
+                   "(legs-together) body weights (walking: 1.2-1.5); normal walks 14 % slower, "
+                   "legs-together 13 % faster than planned")
 def test_the_gait_looks_like_walking(sim):
     """No flight phase, no stamping, plausible cadence and speed (DATA.md: 100-120 steps/min).
 
