@@ -33,14 +33,19 @@ def gains_from_vector(x, template: BaselineGains) -> BaselineGains:
 
 
 #: vertical ground force (body weights, 10-ms means) above which landings count as stamping
-SOFT_LANDING = 1.6
+SOFT_LANDING = 1.5
+#: ... and this far above it the soft-landing factor is 0, body weights
+SOFT_LANDING_SPAN = 0.5
+#: relative error of the walking speed (against the plan's) at which the speed factor is 0
+SPEED_SPAN = 0.3
 
 
 def robustness(sim, seeds, n_steps: int) -> float:
     """Score in [0, 1]: mean fraction of ``n_steps`` walked over starts (None = nominal),
-    times a factor for the footstep length (1 at the plan's, 0 at ±30 % off) and one for
-    soft landings (1 while the vertical ground force stays below ``SOFT_LANDING`` body
-    weights, 0 at 1.5 body weights above it: walking heel strikes peak at ≈ 1.2-1.5)."""
+    times a factor for the footstep length (1 at the plan's, 0 at ±30 % off), one for the
+    speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off) and one for soft landings (1 while
+    the vertical ground force stays below ``SOFT_LANDING`` body weights, 0 at
+    ``SOFT_LANDING_SPAN`` above it: walking heel strikes peak at ≈ 1.2-1.5)."""
     scores = []
     for seed in seeds:
         sim.reset(seed=seed, perturb=seed is not None)
@@ -49,10 +54,12 @@ def robustness(sim, seeds, n_steps: int) -> float:
         if out["step_length_mean"] is not None:
             err = abs(out["step_length_mean"] - sim.plan.step_length) / sim.plan.step_length
             frac *= max(0.0, 1.0 - err / 0.3)
+        plan_speed = sim.plan.step_length / sim.plan.step_time
+        frac *= max(0.0, 1.0 - abs(out["speed"] - plan_speed) / plan_speed / SPEED_SPAN)
         grf = out["trajectory"]["grf"]
         if len(grf) > 50:
             peak = float(grf[50:, :, 1].sum(axis=1).max()) / sim.body.weight
-            frac *= max(0.0, 1.0 - max(0.0, peak - SOFT_LANDING) / 1.5)
+            frac *= max(0.0, 1.0 - max(0.0, peak - SOFT_LANDING) / SOFT_LANDING_SPAN)
         scores.append(frac)
     return float(np.mean(scores))
 

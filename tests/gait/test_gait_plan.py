@@ -100,6 +100,24 @@ def test_prescribed_simulation_follows_the_plan_and_its_torques_match(plan, body
     np.testing.assert_allclose(sim["u"][i], u, rtol=0.05, atol=3.0)  # substep average vs instant
 
 
+@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
+    strict=True, reason="open (issue 4): the legs-together plan lands its right foot at stride phase "
+    "0.35 under inverse dynamics, its touchdowns say 0.22 and 0.0 (the template's)"))])
+def test_planned_touchdowns_are_where_the_plan_lands(body, name):
+    """The baseline's phase reset jumps the clock to ``plan.touchdowns`` when a foot lands,
+    so they must be where the right foot lands under inverse dynamics (the optimiser moves
+    the landing away from the template's; a wrong value sets the clock back every step)."""
+    plan = load_gait(name)
+    sim = simulate_plan(plan, body, 2.0)  # one stride from the plan's start
+    load = sim["grf"][:, :2, 1].sum(axis=1) / body.weight
+    on = np.flatnonzero((load[:-1] < 0.05) & (load[1:] >= 0.05)) + 1
+    landings = (sim["t"][on] / plan.period) % 1.0
+    assert len(landings) == len(plan.touchdowns), (landings, plan.touchdowns)
+    for phase in landings:
+        gap = min(abs((phase - td + 0.5) % 1.0 - 0.5) for td in plan.touchdowns)
+        assert gap < 0.01, (landings, plan.touchdowns)
+
+
 @pytest.mark.parametrize("name", GAITS)
 def test_optimised_gait_beats_its_initial_guess_tenfold(name, body):
     j0 = footstep_cost(initial_plan(name, body), body)

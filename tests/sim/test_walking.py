@@ -31,9 +31,10 @@ def test_most_perturbed_starts_complete(sim):
     assert done >= 5
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 4): heel strikes peak at 2.2 (normal) / 1.9 "
-                   "(legs-together) body weights (walking: 1.2-1.5); normal walks 14 % slower, "
-                   "legs-together 13 % faster than planned")
+@pytest.mark.xfail(strict=True, reason="open (issue 4): in both gaits the vertical force dips to "
+                   "0.04 BW as the trailing foot unloads just before heel strike (normal: as its plan does "
+                   "under inverse dynamics; it meets the other criteria); legs-together also stamps at "
+                   "1.9 body weights (walking: 1.2-1.5) and walks 13 % faster than planned")
 def test_the_gait_looks_like_walking(sim):
     """No flight phase, no stamping, plausible cadence and speed (DATA.md: 100-120 steps/min).
 
