@@ -61,3 +61,38 @@ def test_gait_optimize_refuses_to_overwrite(capsys, tmp_path):
     target.write_text("{}")
     code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", "--maxiter", "1", "--out", str(target))
     assert code == 2 and "--overwrite" in err
+
+
+def test_gait_tune_writes_gains_that_load(capsys, tmp_path):
+    """A tiny tuning run: the record holds every gain, a score in [0, 1] and its settings."""
+    from bridgewalk_env.control.tune import GAIN_BOUNDS, GAIN_NAMES
+
+    target = tmp_path / "gains.json"
+    code, out, err = run(capsys, "gait", "tune", "--gait", "normal", "--maxiter", "1", "--popsize", "2",
+                         "--steps", "2", "--starts", "0", "--out", str(target))
+    assert code == 0, err
+    record = json.loads(target.read_text())
+    assert set(record["gains"]) == set(GAIN_NAMES)
+    for name, (lo, hi) in zip(GAIN_NAMES, GAIN_BOUNDS):
+        assert lo <= record["gains"][name] <= hi
+    assert 0.0 <= record["robustness"] <= 1.0 and record["settings"]["steps"] == 2
+    code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--out", str(target))
+    assert code == 2 and "--overwrite" in err
+    code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--steps", "0", "--out", str(tmp_path / "x.json"))
+    assert code == 2 and "--steps" in err and not (tmp_path / "x.json").exists()
+
+
+def test_gait_optimize_continues_from_the_shipped_gait(capsys, tmp_path):
+    """--continue centres the box on the shipped plan: its J cannot get worse (DE keeps x0)."""
+    from bridgewalk_env.gait.library import load_gait
+    from bridgewalk_env.gait.inverse_dynamics import footstep_cost
+    from bridgewalk_env.human.body import HumanBody
+
+    target = tmp_path / "g.json"
+    code, out, err = run(capsys, "gait", "optimize", "--gait", "normal", "--continue", "--maxiter", "1",
+                         "--popsize", "2", "--workers", "1", "--out", str(target))
+    assert code == 0, err
+    body = HumanBody.default()
+    shipped = footstep_cost(load_gait("normal"), body)
+    assert footstep_cost(load_gait(target), body) <= shipped + 1e-12
+    assert load_gait(target).meta["optimisation"]["previous_rounds"]

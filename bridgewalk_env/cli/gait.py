@@ -1,4 +1,5 @@
-"""``bridgewalk gait optimize``: optimise a footstep by differential evolution (eq. 12)."""
+"""``bridgewalk gait optimize|tune``: optimise a footstep (eq. 12) or tune its baseline's
+gains, both by differential evolution."""
 
 from __future__ import annotations
 
@@ -15,19 +16,82 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p.add_argument("--popsize", type=int, default=8, help="DE population per parameter (default 8)")
     p.add_argument("--seed", type=int, default=1, help="DE seed (default 1)")
     p.add_argument("--workers", type=int, default=-1, help="processes (-1: all cores; default -1)")
+    p.add_argument("--joint-range", type=float, default=6.0,
+                   help="half-width of the search box around each supporting point, deg (default 6)")
+    p.add_argument("--continue", dest="resume", action="store_true",
+                   help="start from the shipped gait file (box centred on it) instead of the template")
     p.add_argument("--out", metavar="JSON", help="write the gait file here (default: print the record only)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
+    p.set_defaults(_run=_optimize)
+    t = sub.add_parser("tune", help="tune the baseline's gains on rigid ground (DE, control/tune.py)")
+    t.add_argument("--gait", choices=("normal", "legs-together"), required=True)
+    t.add_argument("--maxiter", type=int, default=12, help="DE generations (default 12)")
+    t.add_argument("--popsize", type=int, default=6, help="DE population per gain (default 6)")
+    t.add_argument("--seed", type=int, default=0, help="DE seed (default 0)")
+    t.add_argument("--steps", type=int, default=20, help="footsteps per start (default 20)")
+    t.add_argument("--starts", type=int, default=6, help="perturbed starts besides the nominal one (default 6)")
+    t.add_argument("--workers", type=int, default=1, help="processes (-1: all cores; default 1)")
+    t.add_argument("--out", metavar="JSON", required=True, help="write the tuned gains and the record here")
+    t.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
+    t.set_defaults(_run=_tune)
 
 
 def run(args: argparse.Namespace) -> int:
-    from bridgewalk_env.gait.library import save_gait
+    return args._run(args)
+
+
+def _optimize(args: argparse.Namespace) -> int:
+    from bridgewalk_env.gait.library import load_gait, save_gait
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
     if args.out and Path(args.out).exists() and not args.overwrite:
         raise ValueError(f"{args.out} exists; pass --overwrite to replace it")
-    settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed)
-    plan, record = optimize_gait(args.gait, settings=settings, workers=args.workers)
+    settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range)
+    start = previous = None
+    if args.resume:
+        start = load_gait(args.gait)
+        previous = start.meta.get("optimisation", {})
+    plan, record = optimize_gait(args.gait, settings=settings, workers=args.workers, start=start, previous=previous)
     if args.out:
         save_gait(plan, record, args.out)
     print(json.dumps({k: record[k] for k in ("J_initial", "J_optimised", "evaluations", "wall_time_s")}, indent=2))
+    return 0
+
+
+def _tune(args: argparse.Namespace) -> int:
+    """Start from the shipped gains; write them, the score and the settings to --out (JSON).
+    The gains go into ``configs/control/baseline.yaml`` by hand, with a comment."""
+    import time
+    from dataclasses import asdict
+
+    from bridgewalk_env.control.baseline import load_baseline_gains
+    from bridgewalk_env.control.tune import GAIN_NAMES, robustness, tune_baseline
+    from bridgewalk_env.io import write_json
+    from bridgewalk_env.sim.simulator import WalkSimulator
+
+    if Path(args.out).exists() and not args.overwrite:
+        raise ValueError(f"{args.out} exists; pass --overwrite to replace it")
+    for name, low in (("maxiter", 1), ("popsize", 2), ("steps", 1), ("starts", 0)):
+        if getattr(args, name) < low:
+            raise ValueError(f"--{name} must be >= {low}, got {getattr(args, name)}")
+    shipped = load_baseline_gains(args.gait)
+    seeds = (None, *range(args.starts))
+    x0 = [*shipped.kp.per_joint()[:3], *shipped.kd.per_joint()[:3], shipped.balance.torso_kp,
+          shipped.balance.torso_kd, shipped.balance.swing_velocity_gain]
+    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps)
+    t0 = time.perf_counter()
+
+    def progress(intermediate_result):
+        print(f"  generation: best robustness {-intermediate_result.fun:.4f}, {time.perf_counter() - t0:.0f} s",
+              flush=True)
+
+    gains, score, info = tune_baseline(args.gait, shipped, x0=x0, seeds=seeds, n_steps=args.steps,
+                                       maxiter=args.maxiter, popsize=args.popsize, seed=args.seed,
+                                       workers=args.workers, callback=progress)
+    record = {"gait": args.gait, "robustness_before": before, "robustness": score,
+              "gains": dict(zip(GAIN_NAMES, info["x"])), "gains_full": asdict(gains),
+              "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts")},
+              "nfev": info["nfev"], "wall_time_s": time.perf_counter() - t0}
+    write_json(args.out, record)
+    print(json.dumps({k: record[k] for k in ("robustness_before", "robustness", "gains", "wall_time_s")}, indent=2))
     return 0

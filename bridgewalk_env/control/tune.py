@@ -38,14 +38,20 @@ SOFT_LANDING = 1.5
 SOFT_LANDING_SPAN = 0.5
 #: relative error of the walking speed (against the plan's) at which the speed factor is 0
 SPEED_SPAN = 0.3
+#: lowest vertical ground force (body weights, 10-ms means) at which the support factor is 1
+#: (it falls linearly to 0 at no load: walking keeps a foot loaded, double support
+#: carries the body from one leg to the other)
+SUPPORT_MIN = 0.25
 
 
 def robustness(sim, seeds, n_steps: int) -> float:
     """Score in [0, 1]: mean fraction of ``n_steps`` walked over starts (None = nominal),
     times a factor for the footstep length (1 at the plan's, 0 at ±30 % off), one for the
-    speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off) and one for soft landings (1 while
+    speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off), one for soft landings (1 while
     the vertical ground force stays below ``SOFT_LANDING`` body weights, 0 at
-    ``SOFT_LANDING_SPAN`` above it: walking heel strikes peak at ≈ 1.2-1.5)."""
+    ``SOFT_LANDING_SPAN`` above it: walking heel strikes peak at ≈ 1.2-1.5) and one for
+    support (1 while it stays above ``SUPPORT_MIN``, 0 when no foot is loaded); forces
+    after the first 0.5 s."""
     scores = []
     for seed in seeds:
         sim.reset(seed=seed, perturb=seed is not None)
@@ -58,8 +64,9 @@ def robustness(sim, seeds, n_steps: int) -> float:
         frac *= max(0.0, 1.0 - abs(out["speed"] - plan_speed) / plan_speed / SPEED_SPAN)
         grf = out["trajectory"]["grf"]
         if len(grf) > 50:
-            peak = float(grf[50:, :, 1].sum(axis=1).max()) / sim.body.weight
-            frac *= max(0.0, 1.0 - max(0.0, peak - SOFT_LANDING) / SOFT_LANDING_SPAN)
+            vertical = grf[50:, :, 1].sum(axis=1) / sim.body.weight
+            frac *= max(0.0, 1.0 - max(0.0, float(vertical.max()) - SOFT_LANDING) / SOFT_LANDING_SPAN)
+            frac *= min(1.0, max(0.0, float(vertical.min())) / SUPPORT_MIN)
         scores.append(frac)
     return float(np.mean(scores))
 

@@ -18,10 +18,11 @@ from ..config import check_positive
 from ..human.body import HumanBody
 from ..sim import kernels as K
 from ..sim.body_sim import DEFAULT_DT
-from .kernels import run_prescribed
+from .kernels import contact_trajectory, run_prescribed
 from .spline import GaitPlan
 
-__all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "footstep_cost", "CostWeights", "standing_height"]
+__all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
+           "standing_height", "LANDING_LOAD"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -108,6 +109,35 @@ def simulate_plan(plan: GaitPlan, body: HumanBody, n_steps: float = 1.0, dt: flo
     return {"t": t0 + dt * np.arange(n + 1), "q": qo, "qd": qdo, "u": uo, "grf": go, "status": status}
 
 
+#: vertical load on a foot (body weights) from which it counts as landed
+LANDING_LOAD = 0.05
+
+
+def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tuple[float, ...]:
+    """Stride phases at which the right foot lands when the plan is walked by inverse dynamics.
+
+    The baseline's phase reset jumps its clock to ``plan.touchdowns`` when a foot lands,
+    so they must be where the plan really lands; the optimiser moves landings away from
+    the template's. One stride from the plan's start; a landing is the right foot's
+    vertical load crossing ``LANDING_LOAD`` body weights upwards.
+
+    Returns
+    -------
+    tuple of float, ascending stride phases in [0, 1)
+    """
+    sim = simulate_plan(plan, body, 3.0, dt)
+    if sim["status"] != 0:
+        raise FloatingPointError(f"the plan {plan.name!r} diverged under inverse dynamics")
+    load = sim["grf"][:, :2, 1].sum(axis=1) / body.weight
+    on = np.flatnonzero((load[:-1] < LANDING_LOAD) & (load[1:] >= LANDING_LOAD)) + 1
+    phases: list[float] = []
+    for k in on:  # 1.5 strides, so a landing at the start of the stride is seen once
+        ph = float((sim["t"][k] / plan.period) % 1.0)
+        if all(abs((ph - p + 0.5) % 1.0 - 0.5) > 0.02 for p in phases):
+            phases.append(ph)
+    return tuple(sorted(phases))
+
+
 @dataclass(frozen=True)
 class CostWeights:
     """Weights of the footstep objective.
@@ -121,7 +151,11 @@ class CostWeights:
     (rad⁻¹) on the largest excursion past the body's range of motion, ``flight`` on the
     fraction of the footstep with no foot loaded (walking has none: a walker that hops),
     ``impact`` (per body weight) on the total vertical ground force above 1.5 body
-    weights (walking peaks at ≈ 1.1-1.3; Winter).
+    weights (walking peaks at ≈ 1.1-1.3; Winter), ``support`` (per body weight) on the
+    10-ms mean vertical ground force falling below ``SUPPORT_MIN`` (walking has double
+    support: the trailing foot carries load until the leading heel has landed; the
+    ``flight`` term alone let the plan unload both feet for a few ms before heel strike).
+    ``footsteps`` is how many footsteps from the plan's start are judged (not a weight).
     """
 
     c: float = 10.0
@@ -132,6 +166,16 @@ class CostWeights:
     joint_limit: float = 100.0
     flight: float = 10.0
     impact: float = 3.0
+    support: float = 3.0
+    footsteps: int = 2
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.footsteps <= 10:
+            raise ValueError(f"footsteps must lie in [1, 10], got {self.footsteps}")
+
+
+#: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
+SUPPORT_MIN = 0.3
 
 
 FAIL_COST = 1e6  # a diverged or fallen footstep: large and finite, so DE keeps going
@@ -143,38 +187,46 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
 
     J = (cΔy2)² + (cΔẏ2)² + (cΔẋ2)² + (cΔφ2)² + (cΔφ̇2)² + (max φ2 − min φ2) + extras,
     with Δ the end-minus-start mismatch of the torso state over one footstep (the
-    joints are periodic by construction; x2 advances by the step length).
+    joints are periodic by construction; x2 advances by the step length). Over
+    ``weights.footsteps`` > 1 footsteps each squared mismatch is the mean over the
+    footsteps and the other terms cover them all: the mirrored footsteps after the first
+    are what the baseline walks, and a plan periodic only to J ≈ 0.3 can land harder and
+    unload earlier in them than in the first.
 
     Returns
     -------
     float, or (float, dict of the terms) with ``details``.
     """
-    sim = simulate_plan(plan, body, 1.0, dt)
+    sim = simulate_plan(plan, body, float(weights.footsteps), dt)
     q, qd = sim["q"], sim["qd"]
     if sim["status"] != 0 or not np.all(np.isfinite(q)):
         return (FAIL_COST, {"failed": True}) if details else FAIL_COST
     c = weights.c
-    d = q[-1] - q[0]
-    dd = qd[-1] - qd[0]
+    ends = [int(round(i * plan.step_time / dt)) for i in range(weights.footsteps + 1)]
+    d = np.mean([q[b] - q[a] for a, b in zip(ends[:-1], ends[1:])], axis=0)  # mean over the footsteps
+    d2 = np.mean([(q[b] - q[a]) ** 2 for a, b in zip(ends[:-1], ends[1:])], axis=0)
+    dd2 = np.mean([(qd[b] - qd[a]) ** 2 for a, b in zip(ends[:-1], ends[1:])], axis=0)
     terms = {
-        "y2": (c * d[1]) ** 2, "y2_dot": (c * dd[1]) ** 2, "x2_dot": (c * dd[0]) ** 2,
-        "phi2": (c * d[2]) ** 2, "phi2_dot": (c * dd[2]) ** 2, "phi2_range": float(np.ptp(q[:, 2])),
+        "y2": c**2 * d2[1], "y2_dot": c**2 * dd2[1], "x2_dot": c**2 * dd2[0],
+        "phi2": c**2 * d2[2], "phi2_dot": c**2 * dd2[2], "phi2_range": float(np.ptp(q[:, 2])),
     }
     # the extras
     step = d[0]
     terms["step_length"] = (weights.step_length * (step - plan.step_length)) ** 2
-    pos_slip = 0.0
-    deepest = 0.0
-    for k in range(0, len(q) - 1, 5):  # every 5 ms is plenty for these integrals
-        pos, vel = body.contact_point_states(q[k], qd[k])
-        loaded = sim["grf"][k, :, 1] > 0.1 * body.weight
-        pos_slip += np.abs(vel[loaded, 0]).sum() * 5 * dt
-        deepest = max(deepest, float(-pos[:, 1].min()))
+    pos = np.empty((len(q), 4, 2))
+    vel = np.empty((len(q), 4, 2))
+    contact_trajectory(q, qd, body.tree, K.new_workspace(), pos, vel)
+    loaded = sim["grf"][:, :, 1] > 0.1 * body.weight  # (n, 4), per substep
+    pos_slip = float((np.abs(vel[:-1, :, 0]) * loaded).sum() * dt)
+    deepest = float(-pos[:, :, 1].min())
     terms["slip"] = (weights.slip * pos_slip) ** 2
     terms["penetration"] = (weights.penetration * max(0.0, deepest - 0.01)) ** 2
     vertical = sim["grf"][:, :, 1].sum(axis=1) / body.weight
     terms["flight"] = (weights.flight * float(np.mean(vertical < 0.05))) ** 2
     terms["impact"] = (weights.impact * max(0.0, float(vertical.max()) - 1.5)) ** 2
+    window = max(1, int(round(0.01 / dt)))
+    mean10 = np.convolve(vertical, np.ones(window) / window, mode="valid")
+    terms["support"] = (weights.support * max(0.0, SUPPORT_MIN - float(mean10.min()))) ** 2
     limits = np.array(body.config.joint_limits_deg.radians())
     beyond = np.maximum(q[:, 3:] - limits[:, 1], limits[:, 0] - q[:, 3:]).max()
     terms["joint_limit"] = (weights.joint_limit * max(0.0, float(beyond))) ** 2

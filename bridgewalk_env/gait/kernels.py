@@ -20,10 +20,23 @@ import numpy as np
 from numba import njit
 
 from ..human.kernels import N_Q, cholesky_solve
-from ..sim.kernels import N_CONTACT, N_JOINTS, NON_FINITE, OK, SINGULAR, assemble, dissipate
+from ..sim.kernels import (N_CONTACT, N_JOINTS, NON_FINITE, OK, SINGULAR, _body_kinematics, _contact_kinematics,
+                           assemble, dissipate)
 from .spline import plan_eval
 
-__all__ = ["run_prescribed"]
+__all__ = ["run_prescribed", "contact_trajectory"]
+
+
+@njit(cache=True)
+def contact_trajectory(q_out, qd_out, m, w, pos_out, vel_out):
+    """Contact point positions and velocities (n, 4, 2) along a trajectory (n, 9)."""
+    for k in range(q_out.shape[0]):
+        _body_kinematics(q_out[k], qd_out[k], m, w)
+        _contact_kinematics(m, w)
+        for c in range(N_CONTACT):
+            for d in range(2):
+                pos_out[k, c, d] = w.cpos[c, d]
+                vel_out[k, c, d] = w.cvel[c, d]
 
 
 @njit(cache=True)

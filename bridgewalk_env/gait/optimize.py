@@ -11,7 +11,7 @@ versioned gait file (see :mod:`bridgewalk_env.gait.data`).
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any, Callable
 
 import numpy as np
@@ -19,7 +19,7 @@ from scipy.optimize import differential_evolution
 
 from .. import __version__
 from ..human.body import HumanBody
-from .inverse_dynamics import FAIL_COST, CostWeights, footstep_cost, initial_plan
+from .inverse_dynamics import FAIL_COST, CostWeights, footstep_cost, initial_plan, plan_landings
 from .spline import GaitPlan
 
 __all__ = ["DESettings", "optimize_gait", "parameter_bounds"]
@@ -95,7 +95,8 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
     Returns
     -------
     plan : GaitPlan
-        The optimised plan.
+        The optimised plan; its ``touchdowns`` are where it lands under inverse dynamics
+        (:func:`~bridgewalk_env.gait.inverse_dynamics.plan_landings`).
     record : dict
         J before and after (with its terms), settings, seed, weights, evaluations,
         wall time, package version.
@@ -128,6 +129,8 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
     if bar is not None:
         bar.close()
     plan = plan0.with_parameters(res.x)
+    # the baseline's phase reset needs the phases where this plan really lands
+    plan = replace(plan, touchdowns=plan_landings(plan, body))
     j1, terms1 = footstep_cost(plan, body, weights, details=True)
     record = {
         "J_initial": float(j0), "J_optimised": float(j1),

@@ -5,21 +5,20 @@
 # Gains and balance terms: tuned by differential evolution on rigid ground
 # (bridgewalk_env/control/tune.py::robustness: fraction of 20 footsteps walked from the
 # nominal start and 6 seeded perturbed starts, x footstep-length factor x soft-landing
-# factor (x speed factor for the latest normal round); DE seed 0, popsize 6, 12 generations,
-# started from the previous gains), with the world-frame swing-hip rate reference.
-# normal: re-tuned for the revised normal plan (gait-normative branch): two rounds of
-# popsize 6 x 12 generations (DE seeds 0 then 1), the first started from the previous gains;
-# then, after the plan's touchdown phase was corrected (0 -> 0.098, where the optimised plan
-# lands under inverse dynamics), one round (DE seed 0, popsize 6 x 12 generations, started
-# from those gains) with the stricter soft-landing factor (0 at 2.0 BW) and the speed factor.
+# factor (x speed and support factors for the latest normal round); DE seed 0, popsize 6,
+# 12 generations, started from the previous gains), with the world-frame swing-hip rate reference.
+# normal: tuned for the plan re-optimised with the support term over two footsteps
+# (`bridgewalk gait tune --gait normal --maxiter 15 --popsize 6 --seed 0`, started from the
+# previous gains; robustness 0.884, 430 s on one core; the factors above plus a support
+# factor: 1 while the vertical ground force stays above 0.25 BW, 0 at no load).
 normal:
-  kp: {hip: 990.2967, knee: 630.6867, ankle: 370.0129}   # N m/rad
-  kd: {hip: 54.3588, knee: 81.6562, ankle: 5.0173}       # N m s/rad
+  kp: {hip: 1329.5174, knee: 1169.6506, ankle: 495.4586}   # N m/rad
+  kd: {hip: 19.3608, knee: 105.1682, ankle: 17.3403}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 838.1116         # N m/rad: torso pitch held upright through the loaded hips
-    torso_kd: 41.3194          # N m s/rad
-    swing_velocity_gain: 0.2817 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
+    torso_kp: 1028.1709         # N m/rad: torso pitch held upright through the loaded hips
+    torso_kd: 92.5517          # N m s/rad
+    swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
   kp: {hip: 267.1, knee: 1134.1, ankle: 760.4}
   kd: {hip: 48.69, knee: 64.75, ankle: 54.06}

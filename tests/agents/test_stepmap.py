@@ -7,6 +7,7 @@ import pytest
 
 from agents.baseline import BaselinePolicy
 from agents.stepmap import controller_floquet
+from bridgewalk_env.gait.library import load_gait
 
 #: baseline_floquet("normal").max_modulus (analysis.stability, docs/experiments.md):
 #: the simulator's one-stride map with the 1 ms substep grid re-aligned at the section
@@ -52,7 +53,10 @@ def test_baseline_agrees_with_the_simulator_map(baseline_result):
     assert abs(r["max_modulus"] - BASELINE_FLOQUET) < TOL
     assert r["max_modulus"] < 1.0
     assert len(r["coordinates"]) == 18 and not r["obs_memory"]  # the baseline reads no observation
-    assert [p["steps"] for p in r["per_stride"]] in ([102, 101], [101, 102])  # ~101.5 control steps per stride
+    # the walk keeps the plan's stride (control steps of 10 ms; the phase reset lands on the
+    # plan's real touchdowns, so the clock is not set back at every landing)
+    planned = load_gait("normal").period / 0.01
+    assert all(abs(p["steps"] - planned) <= 0.03 * planned for p in r["per_stride"]), (r["per_stride"], planned)
 
 
 def test_result_is_deterministic_and_json(baseline_result):

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from bridgewalk_env.gait.inverse_dynamics import (
+    CostWeights,
     footstep_cost,
     initial_plan,
     inverse_dynamics,
@@ -166,6 +167,7 @@ def test_plan_validation():
 
 
 def test_tiny_de_run_is_reproducible(body):
+    from bridgewalk_env.gait.inverse_dynamics import plan_landings
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
     settings = DESettings(maxiter=1, popsize=2, seed=3)
@@ -173,6 +175,7 @@ def test_tiny_de_run_is_reproducible(body):
     p2, r2 = optimize_gait("normal", body, settings, progress=False)
     np.testing.assert_array_equal(p1.parameters, p2.parameters)
     assert r1["J_optimised"] <= r1["J_initial"] + 1e-12
+    assert p1.touchdowns == plan_landings(p1, body)  # the phase reset's targets: where it lands
     assert {"J_initial", "J_optimised", "settings", "weights", "evaluations"} <= set(r1)
 
 
@@ -220,3 +223,15 @@ def test_normal_template_flexes_the_knee_in_loading_response(body):
     assert -22 <= lr <= -14
     assert knee[(tau > 0.2) & (tau < 0.35)].max() > lr + 5  # extends again in mid-stance
     assert hip.max() <= 35
+
+
+def test_support_term_sees_a_plan_that_unloads_both_feet(body):
+    """Lifting the whole body 5 cm at the start puts it in flight: the support term (10-ms
+    mean vertical force below 0.3 body weights) and the flight term see it."""
+    plan = load_gait("normal")
+    up = plan.with_parameters(plan.parameters + np.r_[np.zeros(plan.points.size), 0.05, 0, 0, 0, 0])
+    _, terms = footstep_cost(up, body, details=True)
+    assert terms["support"] >= (3.0 * 0.3) ** 2  # no load at all for 10 ms (damping may pull a little)
+    assert terms["flight"] > 0
+    with pytest.raises(ValueError, match="footsteps"):
+        CostWeights(footsteps=0)

@@ -31,14 +31,15 @@ def test_most_perturbed_starts_complete(sim):
     assert done >= 5
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 4): in both gaits the vertical force dips to "
-                   "0.04 BW as the trailing foot unloads just before heel strike (normal: as its plan does "
-                   "under inverse dynamics; it meets the other criteria); legs-together also stamps at "
-                   "1.9 body weights (walking: 1.2-1.5) and walks 13 % faster than planned")
-def test_the_gait_looks_like_walking(sim):
+def test_the_gait_looks_like_walking(sim, request):
     """No flight phase, no stamping, plausible cadence and speed (DATA.md: 100-120 steps/min).
 
     Cadence counts heel strikes per minute: one per footstep (normal), two (legs-together)."""
+    if sim.plan.name == "legs-together":
+        request.node.add_marker(pytest.mark.xfail(strict=True, reason=(
+            "open (issue 4): the legs-together plan unloads both feet before each landing under inverse "
+            "dynamics, stamps at 1.9 body weights in closed loop (walking: 1.2-1.5) and walks 13 % faster "
+            "than planned")))
     sim.reset()
     out = sim.run(20, record=True)
     traj = out["trajectory"]
