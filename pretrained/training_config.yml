@@ -1,5 +1,5 @@
 n_envs: 16
-n_timesteps: 3000000
+n_timesteps: 1500000
 policy: MlpPolicy
 n_steps: 256
 batch_size: 512

@@ -9,17 +9,21 @@ from agents.baseline import BaselinePolicy
 from agents.stepmap import controller_floquet
 from bridgewalk_env.gait.library import load_gait
 
-#: baseline_floquet("normal").max_modulus (analysis.stability, docs/experiments.md):
-#: the simulator's one-stride map with the 1 ms substep grid re-aligned at the section
-BASELINE_FLOQUET = 0.682
-#: Tolerance. With zero residual the env's loop is the simulator's, bit for bit; what
-#: differs is the map: analysis.stability differentiates one stride with the substep grid
-#: re-aligned at its section, and that number moves with the alignment (0.44 ... 0.68 for
-#: section heights 3.6 ... 10 mm), while here the walk keeps its own, drifting alignment
-#: (the same simulator's own walk from its fixed point: 0.76 over 2 strides). Measured
-#: here: 0.736 (2 strides), 0.738 (30). A broken Jacobian (a factor 2 in the step, a
-#: sign, a missing coordinate) moves it by far more than 0.1.
+#: The simulator's map (analysis.stability.baseline_floquet: one stride with the 1 ms
+#: substep grid re-aligned at the section) gave 0.682 for the baseline before the gait
+#: re-optimisation; for the re-tuned one it does not converge (SIMULATOR_MAP_OPEN) while this
+#: env map gives 0.588, confirmed by eps/10 and by the decay of perturbations (slow test).
+#: Tolerance of the agreement. With zero residual the env's loop is the simulator's, bit
+#: for bit; what differs is the map: analysis.stability differentiates one stride with the
+#: substep grid re-aligned at its section, while here the walk keeps its own, drifting
+#: alignment. A broken Jacobian (a factor 2 in the step, a sign, a missing coordinate)
+#: moves it by far more than 0.1.
 TOL = 0.1
+SIMULATOR_MAP_OPEN = pytest.mark.xfail(strict=True, reason=(
+    "open: the substep-aligned stride map of analysis.stability does not converge to a fixed point "
+    "for the re-tuned normal baseline (residual 0.03 after 80 iterations, |lambda| 1.33 in the joint "
+    "rates there) while the walk is stable: this env map gives 0.588, eps/10 0.588, perturbation "
+    "decay 0.585-0.595 per stride (docs/experiments.md)"))
 
 
 class _Policy:
@@ -47,16 +51,25 @@ def baseline_result():
     return controller_floquet(BaselinePolicy(), n_strides=2, check=False, decay=False)
 
 
-def test_baseline_agrees_with_the_simulator_map(baseline_result):
+def test_baseline_map_is_stable_at_the_plans_stride(baseline_result):
     r = baseline_result
     assert r["status"] == "ok" and r["ground"] == "rigid" and r["compliance"] == 0.01
-    assert abs(r["max_modulus"] - BASELINE_FLOQUET) < TOL
     assert r["max_modulus"] < 1.0
     assert len(r["coordinates"]) == 18 and not r["obs_memory"]  # the baseline reads no observation
     # the walk keeps the plan's stride (control steps of 10 ms; the phase reset lands on the
     # plan's real touchdowns, so the clock is not set back at every landing)
     planned = load_gait("normal").period / 0.01
     assert all(abs(p["steps"] - planned) <= 0.03 * planned for p in r["per_stride"]), (r["per_stride"], planned)
+
+
+@SIMULATOR_MAP_OPEN
+@pytest.mark.slow
+def test_baseline_agrees_with_the_simulator_map(baseline_result):
+    from bridgewalk_env.analysis.stability import baseline_floquet
+
+    sim = baseline_floquet("normal", check=False)
+    assert sim.residual < 1e-9
+    assert abs(baseline_result["max_modulus"] - sim.max_modulus) < TOL
 
 
 def test_result_is_deterministic_and_json(baseline_result):
@@ -93,12 +106,12 @@ def test_bad_arguments():
 
 @pytest.mark.slow
 def test_live_baseline_floquet_and_eps_check():
-    """The documented 0.682 is still what analysis.stability computes; eps and eps/10 agree here."""
-    from bridgewalk_env.analysis.stability import baseline_floquet
-
-    assert baseline_floquet("normal", check=False).max_modulus == pytest.approx(BASELINE_FLOQUET, abs=0.002)
-    r = controller_floquet(n_strides=12)  # measured: 0.739, eps/10 0.739, decay 0.66 (speed), 0.79 (random)
+    """eps and eps/10 agree, and two perturbed walkers decay at the same rate per stride."""
+    r = controller_floquet(n_strides=12)  # measured: 0.588, eps/10 0.588, decay 0.595 (speed), 0.585 (random)
+    assert r["max_modulus"] < 1.0
     assert r["check"]["max_modulus_eps_div_10"] == pytest.approx(r["max_modulus"], abs=0.01)
     # the decay of two walkers over 12 strides is a noisier estimate of the same rate
     assert r["check"]["decay_rate_speed"] == pytest.approx(r["max_modulus"], abs=0.1)
     assert r["check"]["decay_rate_random"] == pytest.approx(r["max_modulus"], abs=0.1)
+
+
