@@ -232,7 +232,8 @@ class BridgeWalkEnv(gym.Env):
 
     ## Version History
 
-    - v0: initial version (residual torques on the eq. 13 baseline, per-episode compliance).
+    - v0: initial version (residual torques on the eq. 13 baseline, per-episode compliance,
+      default c log-uniform on [1, 1000]).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}
