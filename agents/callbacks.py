@@ -62,7 +62,9 @@ class ComplianceEvalCallback(BaseCallback):
                 self.best_score = max((h["success_rate"], h["distance_mean"]) for h in self.history)
 
     def _init_callback(self) -> None:
-        self._next = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
+        # the model's count: the callback's own num_timesteps is still 0 here (SB3 sets it in
+        # on_training_start), so a resumed run would evaluate at every step until it caught up
+        self._next = (self.model.num_timesteps // self.eval_freq + 1) * self.eval_freq
 
     def _controller(self) -> LearnedController:
         vn = self.model.get_vec_normalize_env()
