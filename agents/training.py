@@ -191,7 +191,9 @@ def resume(run_dir: str | Path, progress_bar: bool = False, device: str | None =
     Raises
     ------
     ValueError
-        If ``run_dir`` is not a run directory or holds no loadable checkpoint.
+        If ``run_dir`` is not a run directory, is already complete (it has its final
+        ``model.zip``: resuming would train its tail again and overwrite it) or holds no
+        loadable checkpoint.
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -199,6 +201,8 @@ def resume(run_dir: str | Path, progress_bar: bool = False, device: str | None =
     for name in ("config.yml", "args.yml"):
         if not (run_dir / name).is_file():
             raise ValueError(f"--resume {run_dir}: not a run directory (no {name})")
+    if (run_dir / "model.zip").exists():
+        raise ValueError(f"--resume {run_dir}: the run is complete (model.zip exists); start a new run instead")
     args = yaml.safe_load((run_dir / "args.yml").read_text())
     algo = args["algo"]
     hp = load_hyperparams(algo, run_dir / "config.yml")
