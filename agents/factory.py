@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import inspect
+import math
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -100,9 +101,9 @@ def validate(algo: str, hp: Mapping[str, Any]) -> None:
     unknown = sorted(set(hp) - valid)
     if unknown:
         raise ConfigError(f"unknown {algo} hyperparameter(s) {', '.join(unknown)}; valid: {', '.join(sorted(valid))}")
-    for key in ("n_envs", "n_timesteps"):
-        if key in hp and (float(hp[key]) != int(float(hp[key])) or float(hp[key]) < 1):
-            raise ConfigError(f"{key} must be a positive integer, got {hp[key]!r}")
+    for key in ("n_envs", "n_timesteps", "checkpoint_freq"):
+        if key in hp:
+            _check_count(key, hp[key])
     if hp.get("residual_init", "zero") not in _RESIDUAL_INITS:
         raise ConfigError(f"residual_init must be one of {', '.join(_RESIDUAL_INITS)}, got {hp['residual_init']!r}")
     for name, keys in (("eval", _EVAL_KEYS), ("normalize", _NORMALIZE_KEYS)):
@@ -112,11 +113,49 @@ def validate(algo: str, hp: Mapping[str, Any]) -> None:
         bad = sorted(set(sub) - set(keys))
         if bad:
             raise ConfigError(f"unknown {name} key(s) {', '.join(bad)}; valid: {', '.join(keys)}")
+    _check_eval(hp.get("eval") or {})
+    for key, value in (hp.get("normalize") or {}).items():
+        ok = isinstance(value, bool) if key in ("norm_obs", "norm_reward") else _is_positive_number(value)
+        if not ok:
+            kind = "true or false" if key in ("norm_obs", "norm_reward") else "a number > 0"
+            raise ConfigError(f"normalize.{key} must be {kind}, got {value!r}")
+    if not isinstance(hp.get("policy_kwargs") or {}, Mapping):
+        raise ConfigError(f"policy_kwargs must be a mapping, got {hp['policy_kwargs']!r}")
     act = (hp.get("policy_kwargs") or {}).get("activation_fn")
     if act is not None and act not in _ACTIVATIONS:
         raise ConfigError(f"policy_kwargs.activation_fn must be one of {', '.join(_ACTIVATIONS)}, got {act!r}")
     if "noise_type" in hp and hp["noise_type"] not in ("normal", None):
         raise ConfigError(f"noise_type must be 'normal' or null, got {hp['noise_type']!r}")
+
+
+def _is_positive_number(value: Any) -> bool:
+    try:
+        return not isinstance(value, bool) and math.isfinite(float(value)) and float(value) > 0
+    except (TypeError, ValueError):
+        return False
+
+
+def _check_count(key: str, value: Any) -> int:
+    """``value`` (an int, or a float / YAML string such as ``1.5e6``) as a positive int; else ConfigError."""
+    if not _is_positive_number(value) or float(value) != int(float(value)):
+        raise ConfigError(f"{key} must be a positive integer, got {value!r}")
+    return int(float(value))
+
+
+def _check_eval(ev: Mapping[str, Any]) -> None:
+    """The ``eval`` section: checked here, not at the first evaluation 100 000 steps into a run."""
+    from bridgewalk_env.experiments.common import check_compliance
+
+    for key in ("freq", "n_episodes"):
+        if key in ev:
+            _check_count(f"eval.{key}", ev[key])
+    cs = ev.get("compliances")
+    if cs is None:
+        return
+    if isinstance(cs, (str, bytes)) or not isinstance(cs, Sequence):
+        raise ConfigError(f"eval.compliances must be a list of compliances, got {cs!r}")
+    for c in cs:
+        check_compliance(c, "eval.compliances")
 
 
 def parse_overrides(items: Sequence[str]) -> dict[str, Any]:

@@ -49,3 +49,22 @@ def test_untrained_agent_is_the_baseline(algo):
     if algo == "ppo":  # and the exploration spread is the configured one
         std = model.policy.get_distribution(model.policy.obs_to_tensor(obs)[0]).distribution.stddev
         np.testing.assert_allclose(std.detach().numpy(), np.exp(hp["policy_kwargs"]["log_std_init"]), rtol=1e-6)
+
+
+@pytest.mark.parametrize("override, name", [
+    ({"n_envs": "abc"}, "n_envs"), ({"n_timesteps": float("inf")}, "n_timesteps"),
+    ({"checkpoint_freq": 0}, "checkpoint_freq"), ({"eval.freq": 0}, "eval.freq"),
+    ({"eval.n_episodes": 2.5}, "eval.n_episodes"), ({"eval.compliances": [0.0]}, "eval.compliances"),
+    ({"eval.compliances": [1.0, 5000.0]}, "eval.compliances"), ({"eval.compliances": 5}, "eval.compliances"),
+    ({"normalize.clip_obs": "abc"}, "normalize.clip_obs"), ({"normalize.norm_obs": "yes"}, "normalize.norm_obs"),
+    ({"policy_kwargs": 3}, "policy_kwargs")])
+def test_bad_training_values_are_refused_naming_the_key(override, name):
+    """Refused when the run is set up, not with a traceback minutes into it (eval.freq=0
+    divided by zero, a compliance of 0 failed at the first evaluation)."""
+    with pytest.raises(ValueError, match=name.replace(".", r"\.")):
+        apply_overrides("ppo", load_hyperparams("ppo"), override)
+
+
+def test_counts_may_be_yaml_floats():
+    hp = apply_overrides("ppo", load_hyperparams("ppo"), {"n_timesteps": "1.5e6", "eval.freq": 1e5})
+    assert hp["n_timesteps"] == "1.5e6" and hp["eval"]["freq"] == 1e5
