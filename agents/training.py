@@ -166,11 +166,12 @@ def train(args: TrainArgs) -> Path:
     """Train a new run; returns its directory. Bad arguments raise before anything is written."""
     hp = resolve_hyperparams(args)
     _set_threads(args.threads)
+    # the env first: it checks env_kwargs, and a refused value must leave no run directory
+    env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
     run_dir = new_run_dir(args.log_dir, args.algo)
     _write_yaml(run_dir / "config.yml", hp)
     _write_yaml(run_dir / "args.yml", {**asdict(args), "overrides": dict(args.overrides)})
     _append_command(run_dir)
-    env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
     model = make_model(args.algo, env, hp, args.seed, args.device, str(run_dir / "tb"), args.verbose)
     _learn(model, run_dir, hp, args.algo, hp["n_timesteps"], args.progress_bar, reset=True)
     env.close()

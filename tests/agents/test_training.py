@@ -42,3 +42,10 @@ def test_resumed_run_starts_from_reset_seeded_walkers(run, monkeypatch):
     assert (run / "model.zip").is_file()
     (c,) = first
     assert not np.any(c == 1.0) and c[0] != c[1]
+
+
+@pytest.mark.parametrize("override", [{"env_kwargs.foo": 1}, {"eval.freq": 0}])
+def test_refused_settings_leave_no_run_directory(tmp_path, override):
+    with pytest.raises(ValueError):
+        train(TrainArgs(algo="ppo", total_timesteps=64, n_envs=1, log_dir=str(tmp_path), overrides=override))
+    assert not any(tmp_path.iterdir())
