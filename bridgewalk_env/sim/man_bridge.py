@@ -96,12 +96,14 @@ class ManBridgeSimulator(WalkSimulator):
         Raises
         ------
         ValueError
-            If ``x0`` lies beyond the end of the deck (the walker would start off the bridge).
+            If ``x0`` lies beyond the end of the deck (the walker would start off the bridge)
+            or ``compliance`` is outside the allowed range; the simulator is then unchanged.
         """
-        if compliance is not None:
-            self.set_compliance(compliance)
+        bridge = None if compliance is None else self._bridge_for(compliance, None)
         if x0 is not None and not x0 < self.deck_end:
             raise ValueError(f"x0 must lie before the end of the deck ({self.deck_end:.3g} m), got {x0}")
+        if bridge is not None:
+            self.set_bridge(bridge)
         super().reset(seed=seed, perturb=perturb, x0=x0)
 
     # ----------------------------------------------------------------- readable state

@@ -149,5 +149,8 @@ def test_man_bridge_simulator_reads_the_coupled_state():
         ManBridgeSimulator("normal", first_frequency=500.0)
     with pytest.raises(ValueError, match="x0"):
         sim.reset(x0=sim.deck_end + 1.0)
+    with pytest.raises(ValueError, match="x0"):  # a refused reset changes nothing
+        sim.reset(compliance=50.0, x0=sim.deck_end + 1.0)
+    assert sim.compliance == 100.0
     f = ManBridgeSimulator("normal", first_frequency=2.0)
     assert f.bridge.first_frequency == pytest.approx(2.0)
