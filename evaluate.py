@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from agents.baseline import BaselinePolicy
     from agents.evaluation import MarginSettings, stability_margin
-    from agents.loading import load_controller
+    from agents.loading import load_controller, training_env_kwargs
     from agents.report import write_report
     from bridgewalk_env.io import prepare_output_dir
 
@@ -58,10 +58,13 @@ def main(argv: list[str] | None = None) -> int:
         settings = MarginSettings(c_min=args.c_min, c_max=args.c_max, n_grid=args.n_grid, rel_tol=args.rel_tol,
                                   threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed)
         controllers = {"baseline": BaselinePolicy()}
-        model_path = None
+        model_path, env_kwargs = None, {}
         if not args.baseline_only:
             model_path = Path(args.model) if args.model else PRETRAINED
-            controllers["learned"] = load_controller(model_path, args.vecnormalize)
+            # the env the model was trained on (its run's config.yml); both controllers run on it
+            env_kwargs = training_env_kwargs(model_path)
+            controllers["learned"] = load_controller(model_path, args.vecnormalize,
+                                                     privileged=bool(env_kwargs.get("privileged", False)))
         out = prepare_output_dir(args.out, overwrite=args.overwrite)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
@@ -69,13 +72,13 @@ def main(argv: list[str] | None = None) -> int:
     results = {}
     for name, controller in controllers.items():
         print(f"evaluating {name} ...", flush=True)
-        results[name] = stability_margin(controller, settings)
-        results[name]["floquet"] = None if args.no_floquet else floquet(name, controller)
+        results[name] = stability_margin(controller, settings, env_kwargs=env_kwargs)
+        results[name]["floquet"] = None if args.no_floquet else floquet(controller, env_kwargs)
         crit = results[name]["critical_compliance_lower_bound"]
         print(f"  critical compliance: {'none' if crit is None else f'{crit:.4g}'} "
               f"({results[name]['search']['status']}); rigid {results[name]['rigid']['success_rate']:.2f}, "
               f"10 Hz bridge {results[name]['nominal']['success_rate']:.2f}", flush=True)
-    report = write_report(out, results, asdict(settings),
+    report = write_report(out, results, {**asdict(settings), "env_kwargs": env_kwargs},
                           {"model": str(model_path) if model_path else None})
     if report["margin_ratio"] is not None:
         print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
@@ -86,16 +89,20 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def floquet(name: str, controller) -> dict | None:
+def floquet(controller, env_kwargs: dict) -> dict:
     """Largest Floquet multiplier (per stride) of the deterministic nominal walk on rigid ground.
 
     ``agents.stepmap.controller_floquet``: the closed loop with this controller on the env
     engine (finite-difference stride Jacobians, product over 6 strides). For a learned
     policy the float32 observation limits the resolution: read it with its ε/10 check.
+    A failure here is recorded, not raised, so the margin search before it is not lost.
     """
     from agents.stepmap import controller_floquet
 
-    return controller_floquet(controller)
+    try:
+        return controller_floquet(controller, env_kwargs=env_kwargs)
+    except Exception as exc:  # noqa: BLE001 (reported in the result)
+        return {"status": "error", "message": f"{type(exc).__name__}: {exc}", "max_modulus": None}
 
 
 if __name__ == "__main__":

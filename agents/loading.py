@@ -15,7 +15,7 @@ from typing import Any
 
 from .evaluation import LearnedController
 
-__all__ = ["load_controller", "vecnormalize_path_for", "model_algo"]
+__all__ = ["load_controller", "vecnormalize_path_for", "model_algo", "training_env_kwargs"]
 
 _ALGOS = ("ppo", "sac", "td3")
 
@@ -36,6 +36,29 @@ def vecnormalize_path_for(model_path: Path) -> Path:
     if m:
         return p.with_name(f"{m.group(1)}_vecnormalize_{m.group(2)}_steps.pkl")
     return p.with_name(p.stem + "_vecnormalize.pkl")
+
+
+def training_env_kwargs(model_path: str | Path) -> dict[str, Any]:
+    """The env overrides (``env_kwargs``) a model was trained with, from its run's config.
+
+    Looks for ``config.yml`` beside the model (a run directory), one folder up (a
+    checkpoint) or ``training_config.yml`` beside it (``pretrained/``); ``{}`` (the default
+    env) if there is none.
+    """
+    import yaml
+
+    p = Path(model_path)
+    for cfg in (p.with_name("config.yml"), p.parent.parent / "config.yml", p.with_name("training_config.yml")):
+        if cfg.is_file():
+            try:
+                data = yaml.safe_load(cfg.read_text()) or {}
+            except yaml.YAMLError as exc:
+                raise ValueError(f"training config {str(cfg)!r} is not valid YAML ({exc})") from None
+            kw = data.get("env_kwargs") or {}
+            if not isinstance(kw, dict):
+                raise ValueError(f"training config {str(cfg)!r}: env_kwargs must be a mapping, got {kw!r}")
+            return dict(kw)
+    return {}
 
 
 def model_algo(path: Path) -> str:
@@ -63,9 +86,10 @@ def load_controller(model_path: str | Path, vecnormalize_path: str | Path | None
     ----------
     model_path : path
         SB3 ``.zip`` of PPO, SAC or TD3.
-    vecnormalize_path : path, optional
-        Its ``VecNormalize`` statistics (default: :func:`vecnormalize_path_for`). If the
-        default file does not exist the model is taken to use raw observations.
+    vecnormalize_path : path or "none", optional
+        Its ``VecNormalize`` statistics (default: :func:`vecnormalize_path_for`, which must
+        exist: a model evaluated without the statistics it was trained with gives a
+        meaningless margin). ``"none"``: the model was trained on raw observations.
     privileged : bool
         Whether the env gives the privileged bridge block (44 entries instead of 39).
 
@@ -93,9 +117,12 @@ def load_controller(model_path: str | Path, vecnormalize_path: str | Path | None
                          f"(privileged={privileged}) gives {expected}")
     if tuple(model.action_space.shape) != (6,):
         raise ValueError(f"model file {str(path)!r} has actions of shape {model.action_space.shape}, expected (6,)")
+    if isinstance(vecnormalize_path, str) and vecnormalize_path.lower() == "none":
+        return LearnedController(model, name=name)
     vn_path = Path(vecnormalize_path) if vecnormalize_path is not None else vecnormalize_path_for(path)
     if vecnormalize_path is None and not vn_path.exists():
-        return LearnedController(model, name=name)
+        raise ValueError(f"model file {str(path)!r}: no statistics file {str(vn_path)!r} beside it; give "
+                         "--vecnormalize PATH, or --vecnormalize none for a model trained on raw observations")
     vn = _load_vecnormalize(vn_path)
     if not getattr(vn, "norm_obs", False):
         return LearnedController(model, name=name)

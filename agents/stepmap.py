@@ -58,10 +58,11 @@ small enough that no perturbed walker moves an onset across a substep (ε = 1e-6
 ``check`` recomputes with ε/10 — agreement shows one smooth branch). The float32
 observation quantises what a learned policy sees (1 ulp ≈ 6e-8 rad at 1 rad, 5e-7 rad/s at
 5 rad/s), so for a learned policy a ~1e-6 step is resolved only to ~10 %: compare eps and
-the check, and use the decay check (below) when they disagree. Measured on the PPO policy
-``/work/trial/runs/ppo_1/best_model.zip``: 1.03 (ε = 1e-6), 1.58 (1e-7), 1.21 (1e-5), decay
-walkers 0.81 / 0.97 — no clean linear range between float32 rounding and contact jumps,
-so such a number is qualitative (~1: barely contracting), unlike the baseline's.
+the check, and use the decay check (below) when they disagree. Measured on an early PPO
+policy (trained on c in [1, 300]): 1.03 (ε = 1e-6), 1.58 (1e-7), 1.21 (1e-5), decay walkers
+0.81 / 0.97; on the shipped policy (``pretrained/``): 0.52 (1e-6), 1.87 (1e-7), decay 0.61 /
+0.62 — no clean linear range between float32 rounding and contact jumps, so such a number
+is qualitative, unlike the baseline's.
 
 **Check: perturbation decay.** Two extra walkers start at the first map section with a
 perturbation of size ``decay_delta`` (along x2_dot — the walking speed, the slowest mode

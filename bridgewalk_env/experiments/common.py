@@ -35,6 +35,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..config import ConfigError, check_positive, check_range, load_config, to_mapping
+from ..sim.man_bridge import COMPLIANCE_RANGE  # one definition of the allowed range
 
 __all__ = [
     "COMPLIANCE_RANGE",
@@ -60,11 +61,6 @@ __all__ = [
 
 GAITS = ("normal", "legs-together")
 
-COMPLIANCE_RANGE = (0.01, 1000.0)
-"""Allowed bridge compliance c (stiffness K_s/c). Below 0.01 the first mode is above
-100 Hz (the retained 20 modes reach 2 kHz, beyond any walking content); above 1000 the
-first mode is below 0.32 Hz and a walker's weight sags midspan by > 0.12 m, where the
-linear, small-deflection bridge model no longer holds."""
 
 
 # --------------------------------------------------------------------------- config

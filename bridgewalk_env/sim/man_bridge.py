@@ -21,7 +21,10 @@ from .simulator import WalkSimulator
 
 __all__ = ["ManBridgeSimulator", "Energies", "COMPLIANCE_RANGE"]
 
-#: allowed bridge compliance c (stiffness K_s / c); the experiments' range
+#: Allowed bridge compliance c (stiffness K_s / c). Below 0.01 the first mode is above
+#: 100 Hz (the retained 20 modes reach 2 kHz, beyond any walking content); above 1000 the
+#: first mode is below 0.32 Hz and a walker's weight sags midspan by > 0.12 m, where the
+#: linear, small-deflection bridge model no longer holds.
 COMPLIANCE_RANGE = (0.01, 1000.0)
 
 _FEET = ((0, 1), (2, 3))  # contact points (heel, toe) of the right and the left foot

@@ -91,6 +91,21 @@ def test_algorithm_is_read_from_the_zip(tmp_path, algo):
     model = make_model(algo, env, {**hp, "buffer_size": 100} if algo != "ppo" else hp, 0)
     model.save(tmp_path / "m.zip")
     assert model_algo(tmp_path / "m.zip") == algo
-    ctrl = load_controller(tmp_path / "m.zip")  # no statistics beside it: raw observations
+    with pytest.raises(ValueError, match="no statistics file"):  # never silently unnormalised
+        load_controller(tmp_path / "m.zip")
+    ctrl = load_controller(tmp_path / "m.zip", vecnormalize_path="none")  # trained on raw observations
     assert ctrl.obs_rms is None
     np.testing.assert_array_equal(ctrl.predict(np.ones((2, 39), dtype=np.float32))[0], 0.0)
+
+
+def test_the_env_of_the_training_run_is_found(tmp_path, trained):
+    from agents.loading import training_env_kwargs
+
+    assert training_env_kwargs(trained / "best_model.zip") == {}  # the run's config.yml
+    run = tmp_path / "run"
+    (run / "checkpoints").mkdir(parents=True)
+    (run / "config.yml").write_text("n_envs: 2\nenv_kwargs: {privileged: true}\n")
+    assert training_env_kwargs(run / "model.zip") == {"privileged": True}
+    assert training_env_kwargs(run / "checkpoints" / "model_256_steps.zip") == {"privileged": True}
+    assert training_env_kwargs(ROOT / "pretrained" / "ppo_bridgewalk.zip") == {}
+    assert training_env_kwargs(tmp_path / "elsewhere" / "m.zip") == {}
