@@ -31,7 +31,7 @@ from bridgewalk_env.envs.batch import WalkerBatch, draw_episode, nominal_bridge
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 
-__all__ = ["Controller", "LearnedController", "EpisodeResult", "run_episodes", "success_rate",
+__all__ = ["Controller", "LearnedController", "EpisodeResult", "act", "run_episodes", "success_rate",
            "summarise_compliance", "MarginSettings", "stability_margin", "NOMINAL_COMPLIANCE"]
 
 #: the nominal bridge (f1 = 10.09 Hz): always evaluated
@@ -95,6 +95,13 @@ class EpisodeResult:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def act(controller: Controller, obs: np.ndarray) -> np.ndarray:
+    """The controller's deterministic actions for a batch of observations ``(n, obs_dim)``,
+    as float64 ``(n, 6)`` clipped to [-1, 1] (what the env applies)."""
+    a, _ = controller.predict(obs, deterministic=True)
+    return np.clip(np.asarray(a, dtype=np.float64).reshape(obs.shape[0], 6), -1.0, 1.0)
 
 
 def _episode_seeds(seed: int, n: int) -> list[int]:
@@ -165,8 +172,7 @@ def run_episodes(controller: Controller, compliances: Sequence[float], n_episode
     rec_q, rec_qd, rec_grf, rec_active = [], [], [], []
     action = np.zeros((n, 6))
     while active.any() and steps.max() < max_episode_steps:
-        a, _ = controller.predict(batch.obs, deterministic=True)
-        action[:] = np.clip(np.asarray(a, dtype=np.float64).reshape(n, 6), -1.0, 1.0)
+        action[:] = act(controller, batch.obs)
         batch.step(active, action)
         steps[active] += 1
         abs_action[active] += np.abs(action[active]).mean(axis=1)

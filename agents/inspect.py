@@ -21,6 +21,8 @@ from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 from bridgewalk_env.io import save_figure
 
+from .evaluation import act
+
 __all__ = ["record_episode", "plot_residuals"]
 
 
@@ -45,8 +47,7 @@ def record_episode(controller, compliance: float, seed: int = 10_000, env_kwargs
     batch.observe(one)
     rows: dict[str, list] = {k: [] for k in ("t", "q", "action", "residual", "u", "phase", "deck_y")}
     for _ in range(int(max_steps)):
-        a, _ = controller.predict(batch.obs, deterministic=True)
-        a = np.clip(np.asarray(a, dtype=np.float64).reshape(1, 6), -1.0, 1.0)
+        a = act(controller, batch.obs)
         batch.step(one, a)
         rows["t"].append(batch.t[0])
         rows["q"].append(batch.q[0].copy())

@@ -94,6 +94,8 @@ from typing import Any
 
 import numpy as np
 
+from .evaluation import act
+
 __all__ = ["controller_floquet", "RIGID_COMPLIANCE", "SECTION_HEIGHT", "ARM_TIME", "DEFAULT_EPS"]
 
 #: compliance standing for rigid ground (``agents.evaluation.MarginSettings.rigid_compliance``)
@@ -156,8 +158,7 @@ class _Loop:
         from bridgewalk_env.envs import vector_kernel as VK
 
         b = self.b
-        a, _ = self.controller.predict(b.obs, deterministic=True)
-        self.action[:] = np.clip(np.asarray(a, dtype=np.float64).reshape(b.n, 6), -1.0, 1.0)
+        self.action[:] = act(self.controller, b.obs)
         b.step(mask, self.action)
         self.steps += 1
         bad = mask & ((b.status == VK.FELL) | (b.status == VK.NON_FINITE))

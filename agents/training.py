@@ -168,11 +168,17 @@ def train(args: TrainArgs) -> Path:
     _set_threads(args.threads)
     # the env first: it checks env_kwargs, and a refused value must leave no run directory
     env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
+    # then the model: SB3 refuses bad constructor values (n_steps=abc, ...) before any file exists
+    try:
+        model = make_model(args.algo, env, hp, args.seed, args.device, None, args.verbose)
+    except (TypeError, ValueError, AssertionError) as exc:
+        env.close()
+        raise ValueError(f"the {args.algo} hyperparameters were refused: {type(exc).__name__}: {exc}") from None
     run_dir = new_run_dir(args.log_dir, args.algo)
+    model.tensorboard_log = str(run_dir / "tb")  # what make_model(..., tensorboard_log) would have set
     _write_yaml(run_dir / "config.yml", hp)
     _write_yaml(run_dir / "args.yml", {**asdict(args), "overrides": dict(args.overrides)})
     _append_command(run_dir)
-    model = make_model(args.algo, env, hp, args.seed, args.device, str(run_dir / "tb"), args.verbose)
     _learn(model, run_dir, hp, args.algo, hp["n_timesteps"], args.progress_bar, reset=True)
     env.close()
     return run_dir

@@ -80,3 +80,9 @@ def test_bad_input_is_refused_with_the_choices(tmp_path):
     assert not any(tmp_path.iterdir())  # nothing written before the check
     p = run_train("--resume", str(tmp_path / "nothing"))
     assert p.returncode == 2 and "not a run directory" in p.stderr
+
+
+def test_refused_hyperparameters_leave_no_run_directory(tmp_path):
+    p = run_train("--algo", "ppo", "--log-dir", str(tmp_path), "--total-timesteps", "64", "n_steps=abc")
+    assert p.returncode == 2 and "hyperparameters were refused" in p.stderr and "Traceback" not in p.stderr
+    assert not any(tmp_path.iterdir())
