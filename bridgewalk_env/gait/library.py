@@ -38,11 +38,15 @@ def load_gait(name_or_path: str | Path) -> GaitPlan:
     FileNotFoundError
         The file is missing (named).
     ValueError
-        The file is corrupt, of another format or version, or incomplete (named, with
-        what is wrong).
+        An unknown gait name (the message lists the shipped ones), or a file that is
+        corrupt, of another format or version, or incomplete (named, with what is wrong).
     """
     p = Path(name_or_path)
     if p.suffix != ".json":
+        from .template import GAITS
+
+        if str(name_or_path) not in GAITS:
+            raise ValueError(f"gait must be one of {', '.join(GAITS)} (or a gait file *.json), got {name_or_path!r}")
         p = gait_path(str(name_or_path))
     if not p.is_file():
         raise FileNotFoundError(f"gait file {p} is missing")

@@ -155,3 +155,12 @@ def test_tiny_de_run_is_reproducible(body):
     np.testing.assert_array_equal(p1.parameters, p2.parameters)
     assert r1["J_optimised"] <= r1["J_initial"] + 1e-12
     assert {"J_initial", "J_optimised", "settings", "weights", "evaluations"} <= set(r1)
+
+
+def test_unknown_gait_name_lists_the_shipped_gaits():
+    with pytest.raises(ValueError, match="normal, legs-together"):
+        load_gait("hopping")
+    from bridgewalk_env.envs.bridgewalk import BridgeWalkEnv
+
+    with pytest.raises(ValueError, match="gait must be one of"):
+        BridgeWalkEnv(gait="hopping")
