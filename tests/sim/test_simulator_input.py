@@ -14,8 +14,10 @@ def test_bad_simulator_arguments():
         WalkSimulator("normal", ctrl_dt=0.0015)
     with pytest.raises(ValueError, match="approach must be >= 0"):
         WalkSimulator("normal", approach=-1.0)
-    with pytest.raises(FileNotFoundError, match="missing"):
+    with pytest.raises(ValueError, match="gait must be one of normal, legs-together"):
         WalkSimulator("skipping")
+    with pytest.raises(FileNotFoundError, match="missing"):
+        WalkSimulator("/nonexistent/skipping.json")
     with pytest.raises(ValueError, match="no baseline gains for gait 'skipping'"):
         load_baseline_gains("skipping")
 
