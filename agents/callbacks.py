@@ -9,7 +9,7 @@ from __future__ import annotations
 import copy
 import json
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
@@ -101,7 +101,7 @@ class ComplianceEvalCallback(BaseCallback):
         return True
 
 
-def save_model(model, path: Path, vecnormalize_path: Path | None = None) -> None:
+def save_model(model: Any, path: Path, vecnormalize_path: Path | None = None) -> None:
     """Save ``model`` (and its VecNormalize statistics) atomically: a crash leaves the old files."""
     with atomic_path(path) as tmp:
         model.save(tmp)  # the temporary name ends in .zip, so SB3 writes exactly there

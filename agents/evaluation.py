@@ -65,12 +65,15 @@ class LearnedController:
         self.name = name
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
+        """Raw observations ``(n, obs_dim)`` as the model saw them in training (VecNormalize's formula)."""
         if self.obs_rms is None:
             return obs
         z = (obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon)
         return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
 
-    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """The model's actions ``(n, 6)`` for raw observations ``(n, obs_dim)`` (SB3's interface)."""
         return self.model.predict(self.normalize(np.asarray(observation)), state, episode_start, deterministic)
 
 

@@ -45,7 +45,7 @@ _ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 _RESIDUAL_INITS = ("zero", "default")
 
 
-def algo_class(algo: str):
+def algo_class(algo: str) -> type:
     """The SB3 class of ``algo`` (``ppo``, ``sac``, ``td3``); ValueError listing the choices."""
     from stable_baselines3 import PPO, SAC, TD3
 
@@ -193,7 +193,7 @@ def apply_overrides(algo: str, hp: Mapping[str, Any], overrides: Mapping[str, An
 
 # --------------------------------------------------------------------------- envs
 def make_vec_env(n_envs: int, seed: int, env_kwargs: Mapping[str, Any] | None = None,
-                 normalize: Mapping[str, Any] | None = None, gamma: float = 0.99, training: bool = True):
+                 normalize: Mapping[str, Any] | None = None, gamma: float = 0.99, training: bool = True) -> Any:
     """BridgeWalk-v0 walkers for SB3: native vector env → ``VecMonitor`` → ``VecNormalize``.
 
     Returns
@@ -225,7 +225,7 @@ def _policy_kwargs(pk: Mapping[str, Any] | None) -> dict[str, Any]:
 
 
 def make_model(algo: str, env, hp: Mapping[str, Any], seed: int, device: str = "cpu",
-               tensorboard_log: str | None = None, verbose: int = 0):
+               tensorboard_log: str | None = None, verbose: int = 0) -> Any:
     """A new SB3 model of ``algo`` on ``env`` with the residual-friendly start of ``hp``."""
     cls = algo_class(algo)
     kwargs = {k: v for k, v in hp.items() if k not in TRAINING_KEYS}
