@@ -14,10 +14,10 @@ from pathlib import Path
 from typing import Any
 
 from .evaluation import LearnedController
+from .factory import ALGOS
 
 __all__ = ["load_controller", "vecnormalize_path_for", "model_algo", "training_env_kwargs"]
 
-_ALGOS = ("ppo", "sac", "td3")
 
 
 def vecnormalize_path_for(model_path: Path) -> Path:
@@ -75,7 +75,7 @@ def model_algo(path: Path) -> str:
     for algo, key in (("ppo", "clip_range"), ("td3", "target_policy_noise"), ("sac", "target_entropy")):
         if key in data:
             return algo
-    raise ValueError(f"model file {str(path)!r} is not a PPO, SAC or TD3 model (supported: {', '.join(_ALGOS)})")
+    raise ValueError(f"model file {str(path)!r} is not a PPO, SAC or TD3 model (supported: {', '.join(ALGOS)})")
 
 
 def load_controller(model_path: str | Path, vecnormalize_path: str | Path | None = None,

@@ -23,6 +23,11 @@ from bridgewalk_env.envs.vector import BridgeWalkVectorEnv
 __all__ = ["BridgeWalkVecEnv"]
 
 
+def _env_info(infos: dict[str, Any], i: int) -> dict[str, Any]:
+    """Env i's info dict from Gymnasium's batched info (values + ``_key`` masks), as Python scalars."""
+    return {k: v[i].item() for k, v in infos.items() if not k.startswith("_") and infos[f"_{k}"][i]}
+
+
 class BridgeWalkVecEnv(VecEnv):
     """``num_envs`` BridgeWalk-v0 walkers stepped in one compiled call, for SB3.
 
@@ -56,8 +61,7 @@ class BridgeWalkVecEnv(VecEnv):
             seeds = [self._seeds[i] if sub[i] else None for i in range(self.num_envs)]
             obs, infos = self.venv.reset(seed=seeds, options={**dict(key), "reset_mask": sub})
             for i in idx:
-                self.reset_infos[i] = {k: infos[k][i] for k in infos if not k.startswith("_") and infos[f"_{k}"][i]}
-            for i in idx:
+                self.reset_infos[i] = _env_info(infos, i)
                 self._seeds[i] = None
         return obs
 
@@ -90,10 +94,9 @@ class BridgeWalkVecEnv(VecEnv):
         obs, rewards, terminated, truncated, infos = self.venv.step(self._actions)
         dones = terminated | truncated
         n = self.num_envs
-        keys = [k for k in infos if not k.startswith("_")]
         out: list[dict[str, Any]] = []
         for i in range(n):
-            info = {k: infos[k][i].item() for k in keys if infos[f"_{k}"][i]}
+            info = _env_info(infos, i)
             if dones[i]:
                 info["terminal_observation"] = obs[i].copy()
                 info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])

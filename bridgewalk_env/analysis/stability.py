@@ -973,16 +973,23 @@ class SuccessRateSearch(CriticalSearch):
 
 
 def check_search_range(c_min, c_max, n_grid, rel_tol) -> tuple[float, float]:
-    """(c_min, c_max) checked with the grid size and tolerance of a search; ValueError naming the bad one."""
-    from ..experiments.common import check_compliance  # the allowed range lives with the experiments
+    """(c_min, c_max) checked with the grid size and tolerance of a search.
 
-    c_min, c_max = check_compliance(c_min, "c_min"), check_compliance(c_max, "c_max")
+    Raises
+    ------
+    ConfigError
+        (a ValueError) naming the bad parameter and its allowed range.
+    """
+    from ..config import ConfigError, check_range
+    from ..sim.man_bridge import COMPLIANCE_RANGE
+
+    c_min, c_max = check_range("c_min", c_min, *COMPLIANCE_RANGE), check_range("c_max", c_max, *COMPLIANCE_RANGE)
     if not c_min < c_max:
-        raise ValueError(f"c_min must be < c_max, got {c_min} and {c_max}")
+        raise ConfigError(f"c_min must be < c_max, got {c_min} and {c_max}")
     if int(n_grid) != n_grid or n_grid < 2:
-        raise ValueError(f"n_grid must be an integer >= 2, got {n_grid}")
+        raise ConfigError(f"n_grid must be an integer >= 2, got {n_grid}")
     if not 0.0 < rel_tol < 1.0:
-        raise ValueError(f"rel_tol must lie in (0, 1), got {rel_tol}")
+        raise ConfigError(f"rel_tol must lie in (0, 1), got {rel_tol}")
     return c_min, c_max
 
 

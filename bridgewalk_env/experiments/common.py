@@ -138,13 +138,9 @@ class Fig13Settings:
     max_bisections: int = 20
 
     def __post_init__(self) -> None:
-        check_compliance(self.c_min, "c_min")
-        check_compliance(self.c_max, "c_max")
-        if not self.c_min < self.c_max:
-            raise ConfigError(f"c_min must be < c_max, got {self.c_min} and {self.c_max}")
-        if self.n_grid < 2:
-            raise ConfigError(f"n_grid must be >= 2, got {self.n_grid}")
-        check_range("rel_tol", self.rel_tol, 0.0, 1.0, low_open=True)
+        from ..analysis.stability import check_search_range  # the search's own checks
+
+        check_search_range(self.c_min, self.c_max, self.n_grid, self.rel_tol)
         if self.max_bisections < 0:
             raise ConfigError(f"max_bisections must be >= 0, got {self.max_bisections}")
 
