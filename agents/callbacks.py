@@ -9,7 +9,7 @@ from __future__ import annotations
 import copy
 import json
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
@@ -62,7 +62,9 @@ class ComplianceEvalCallback(BaseCallback):
                 self.best_score = max((h["success_rate"], h["distance_mean"]) for h in self.history)
 
     def _init_callback(self) -> None:
-        self._next = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
+        # the model's count: the callback's own num_timesteps is still 0 here (SB3 sets it in
+        # on_training_start), so a resumed run would evaluate at every step until it caught up
+        self._next = (self.model.num_timesteps // self.eval_freq + 1) * self.eval_freq
 
     def _controller(self) -> LearnedController:
         vn = self.model.get_vec_normalize_env()
@@ -99,7 +101,7 @@ class ComplianceEvalCallback(BaseCallback):
         return True
 
 
-def save_model(model, path: Path, vecnormalize_path: Path | None = None) -> None:
+def save_model(model: Any, path: Path, vecnormalize_path: Path | None = None) -> None:
     """Save ``model`` (and its VecNormalize statistics) atomically: a crash leaves the old files."""
     with atomic_path(path) as tmp:
         model.save(tmp)  # the temporary name ends in .zip, so SB3 writes exactly there

@@ -31,7 +31,7 @@ from bridgewalk_env.envs.batch import WalkerBatch, draw_episode, nominal_bridge
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 
-__all__ = ["Controller", "LearnedController", "EpisodeResult", "run_episodes", "success_rate",
+__all__ = ["Controller", "LearnedController", "EpisodeResult", "act", "run_episodes", "success_rate",
            "summarise_compliance", "MarginSettings", "stability_margin", "NOMINAL_COMPLIANCE"]
 
 #: the nominal bridge (f1 = 10.09 Hz): always evaluated
@@ -65,12 +65,15 @@ class LearnedController:
         self.name = name
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
+        """Raw observations ``(n, obs_dim)`` as the model saw them in training (VecNormalize's formula)."""
         if self.obs_rms is None:
             return obs
         z = (obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon)
         return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
 
-    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """The model's actions ``(n, 6)`` for raw observations ``(n, obs_dim)`` (SB3's interface)."""
         return self.model.predict(self.normalize(np.asarray(observation)), state, episode_start, deterministic)
 
 
@@ -95,6 +98,13 @@ class EpisodeResult:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def act(controller: Controller, obs: np.ndarray) -> np.ndarray:
+    """The controller's deterministic actions for a batch of observations ``(n, obs_dim)``,
+    as float64 ``(n, 6)`` clipped to [-1, 1] (what the env applies)."""
+    a, _ = controller.predict(obs, deterministic=True)
+    return np.clip(np.asarray(a, dtype=np.float64).reshape(obs.shape[0], 6), -1.0, 1.0)
 
 
 def _episode_seeds(seed: int, n: int) -> list[int]:
@@ -165,8 +175,7 @@ def run_episodes(controller: Controller, compliances: Sequence[float], n_episode
     rec_q, rec_qd, rec_grf, rec_active = [], [], [], []
     action = np.zeros((n, 6))
     while active.any() and steps.max() < max_episode_steps:
-        a, _ = controller.predict(batch.obs, deterministic=True)
-        action[:] = np.clip(np.asarray(a, dtype=np.float64).reshape(n, 6), -1.0, 1.0)
+        action[:] = act(controller, batch.obs)
         batch.step(active, action)
         steps[active] += 1
         abs_action[active] += np.abs(action[active]).mean(axis=1)

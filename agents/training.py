@@ -166,12 +166,19 @@ def train(args: TrainArgs) -> Path:
     """Train a new run; returns its directory. Bad arguments raise before anything is written."""
     hp = resolve_hyperparams(args)
     _set_threads(args.threads)
+    # the env first: it checks env_kwargs, and a refused value must leave no run directory
+    env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
+    # then the model: SB3 refuses bad constructor values (n_steps=abc, ...) before any file exists
+    try:
+        model = make_model(args.algo, env, hp, args.seed, args.device, None, args.verbose)
+    except (TypeError, ValueError, AssertionError) as exc:
+        env.close()
+        raise ValueError(f"the {args.algo} hyperparameters were refused: {type(exc).__name__}: {exc}") from None
     run_dir = new_run_dir(args.log_dir, args.algo)
+    model.tensorboard_log = str(run_dir / "tb")  # what make_model(..., tensorboard_log) would have set
     _write_yaml(run_dir / "config.yml", hp)
     _write_yaml(run_dir / "args.yml", {**asdict(args), "overrides": dict(args.overrides)})
     _append_command(run_dir)
-    env = make_vec_env(hp["n_envs"], args.seed, hp.get("env_kwargs"), hp.get("normalize"), hp.get("gamma", 0.99))
-    model = make_model(args.algo, env, hp, args.seed, args.device, str(run_dir / "tb"), args.verbose)
     _learn(model, run_dir, hp, args.algo, hp["n_timesteps"], args.progress_bar, reset=True)
     env.close()
     return run_dir
@@ -191,7 +198,9 @@ def resume(run_dir: str | Path, progress_bar: bool = False, device: str | None =
     Raises
     ------
     ValueError
-        If ``run_dir`` is not a run directory or holds no loadable checkpoint.
+        If ``run_dir`` is not a run directory, is already complete (it has its final
+        ``model.zip``: resuming would train its tail again and overwrite it) or holds no
+        loadable checkpoint.
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -199,6 +208,8 @@ def resume(run_dir: str | Path, progress_bar: bool = False, device: str | None =
     for name in ("config.yml", "args.yml"):
         if not (run_dir / name).is_file():
             raise ValueError(f"--resume {run_dir}: not a run directory (no {name})")
+    if (run_dir / "model.zip").exists():
+        raise ValueError(f"--resume {run_dir}: the run is complete (model.zip exists); start a new run instead")
     args = yaml.safe_load((run_dir / "args.yml").read_text())
     algo = args["algo"]
     hp = load_hyperparams(algo, run_dir / "config.yml")

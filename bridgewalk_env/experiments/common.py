@@ -35,6 +35,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..config import ConfigError, check_positive, check_range, load_config, to_mapping
+from ..sim.man_bridge import COMPLIANCE_RANGE  # one definition of the allowed range
 
 __all__ = [
     "COMPLIANCE_RANGE",
@@ -60,11 +61,6 @@ __all__ = [
 
 GAITS = ("normal", "legs-together")
 
-COMPLIANCE_RANGE = (0.01, 1000.0)
-"""Allowed bridge compliance c (stiffness K_s/c). Below 0.01 the first mode is above
-100 Hz (the retained 20 modes reach 2 kHz, beyond any walking content); above 1000 the
-first mode is below 0.32 Hz and a walker's weight sags midspan by > 0.12 m, where the
-linear, small-deflection bridge model no longer holds."""
 
 
 # --------------------------------------------------------------------------- config
@@ -142,13 +138,9 @@ class Fig13Settings:
     max_bisections: int = 20
 
     def __post_init__(self) -> None:
-        check_compliance(self.c_min, "c_min")
-        check_compliance(self.c_max, "c_max")
-        if not self.c_min < self.c_max:
-            raise ConfigError(f"c_min must be < c_max, got {self.c_min} and {self.c_max}")
-        if self.n_grid < 2:
-            raise ConfigError(f"n_grid must be >= 2, got {self.n_grid}")
-        check_range("rel_tol", self.rel_tol, 0.0, 1.0, low_open=True)
+        from ..analysis.stability import check_search_range  # the search's own checks
+
+        check_search_range(self.c_min, self.c_max, self.n_grid, self.rel_tol)
         if self.max_bisections < 0:
             raise ConfigError(f"max_bisections must be >= 0, got {self.max_bisections}")
 

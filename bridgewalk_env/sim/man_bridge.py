@@ -21,7 +21,10 @@ from .simulator import WalkSimulator
 
 __all__ = ["ManBridgeSimulator", "Energies", "COMPLIANCE_RANGE"]
 
-#: allowed bridge compliance c (stiffness K_s / c); the experiments' range
+#: Allowed bridge compliance c (stiffness K_s / c). Below 0.01 the first mode is above
+#: 100 Hz (the retained 20 modes reach 2 kHz, beyond any walking content); above 1000 the
+#: first mode is below 0.32 Hz and a walker's weight sags midspan by > 0.12 m, where the
+#: linear, small-deflection bridge model no longer holds.
 COMPLIANCE_RANGE = (0.01, 1000.0)
 
 _FEET = ((0, 1), (2, 3))  # contact points (heel, toe) of the right and the left foot
@@ -96,12 +99,14 @@ class ManBridgeSimulator(WalkSimulator):
         Raises
         ------
         ValueError
-            If ``x0`` lies beyond the end of the deck (the walker would start off the bridge).
+            If ``x0`` lies beyond the end of the deck (the walker would start off the bridge)
+            or ``compliance`` is outside the allowed range; the simulator is then unchanged.
         """
-        if compliance is not None:
-            self.set_compliance(compliance)
+        bridge = None if compliance is None else self._bridge_for(compliance, None)
         if x0 is not None and not x0 < self.deck_end:
             raise ValueError(f"x0 must lie before the end of the deck ({self.deck_end:.3g} m), got {x0}")
+        if bridge is not None:
+            self.set_bridge(bridge)
         super().reset(seed=seed, perturb=perturb, x0=x0)
 
     # ----------------------------------------------------------------- readable state

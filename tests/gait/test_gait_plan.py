@@ -235,3 +235,12 @@ def test_support_term_sees_a_plan_that_unloads_both_feet(body):
     assert terms["flight"] > 0
     with pytest.raises(ValueError, match="footsteps"):
         CostWeights(footsteps=0)
+
+
+def test_unknown_gait_name_lists_the_shipped_gaits():
+    with pytest.raises(ValueError, match="normal, legs-together"):
+        load_gait("hopping")
+    from bridgewalk_env.envs.bridgewalk import BridgeWalkEnv
+
+    with pytest.raises(ValueError, match="gait must be one of"):
+        BridgeWalkEnv(gait="hopping")
