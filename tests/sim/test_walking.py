@@ -37,9 +37,8 @@ def test_the_gait_looks_like_walking(sim, request):
     Cadence counts heel strikes per minute: one per footstep (normal), two (legs-together)."""
     if sim.plan.name == "legs-together":
         request.node.add_marker(pytest.mark.xfail(strict=True, reason=(
-            "open (issue 4): the legs-together plan unloads both feet before each landing under inverse "
-            "dynamics, stamps at 1.9 body weights in closed loop (walking: 1.2-1.5) and walks 13 % faster "
-            "than planned")))
+            "open (issue 4): in closed loop the legs-together gait's vertical force dips to 0.04 BW, "
+            "it stamps at 1.86 body weights (walking: 1.2-1.5) and walks 13 % faster than planned")))
     sim.reset()
     out = sim.run(20, record=True)
     traj = out["trajectory"]
