@@ -76,10 +76,23 @@ def test_gait_tune_writes_gains_that_load(capsys, tmp_path):
     for name, (lo, hi) in zip(GAIN_NAMES, GAIN_BOUNDS):
         assert lo <= record["gains"][name] <= hi
     assert 0.0 <= record["robustness"] <= 1.0 and record["settings"]["steps"] == 2
+    # the written gains drive the simulator
+    from bridgewalk_env.control.baseline import load_baseline_gains
+    from bridgewalk_env.control.tune import gains_from_vector, vector_from_gains
+    from bridgewalk_env.sim.simulator import WalkSimulator
+
+    shipped = load_baseline_gains("normal")
+    assert gains_from_vector(vector_from_gains(shipped), shipped) == shipped
+    tuned = gains_from_vector([record["gains"][n] for n in GAIN_NAMES], shipped)
+    sim = WalkSimulator("normal", gains=tuned)
+    sim.reset()
+    assert sim.run(1)["steps_completed"] >= 0
     code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--out", str(target))
     assert code == 2 and "--overwrite" in err
     code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--steps", "0", "--out", str(tmp_path / "x.json"))
     assert code == 2 and "--steps" in err and not (tmp_path / "x.json").exists()
+    code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--workers", "0", "--out", str(tmp_path / "x.json"))
+    assert code == 2 and "--workers" in err and not (tmp_path / "x.json").exists()
 
 
 def test_gait_optimize_continues_from_the_shipped_gait(capsys, tmp_path):
@@ -94,5 +107,10 @@ def test_gait_optimize_continues_from_the_shipped_gait(capsys, tmp_path):
     assert code == 0, err
     body = HumanBody.default()
     shipped = footstep_cost(load_gait("normal"), body)
-    assert footstep_cost(load_gait(target), body) <= shipped + 1e-12
-    assert load_gait(target).meta["optimisation"]["previous_rounds"]
+    result = load_gait(target)
+    assert footstep_cost(result, body) <= shipped + 1e-12
+    record = result.meta["optimisation"]
+    assert record["previous_rounds"] and record["J_start"] == pytest.approx(shipped)
+    # the search box is centred on the shipped plan (default half-width 6 deg)
+    moved = np.abs(result.points - load_gait("normal").points)
+    assert np.degrees(moved).max() <= 6.0 + 1e-9

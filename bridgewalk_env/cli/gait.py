@@ -37,6 +37,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.out and Path(args.out).exists() and not args.overwrite:
+        raise ValueError(f"{args.out} exists; pass --overwrite to replace it")
+    if args.workers == 0 or args.workers < -1:
+        raise ValueError(f"--workers must be -1 (all cores) or >= 1, got {args.workers}")
     return args._run(args)
 
 
@@ -44,8 +48,6 @@ def _optimize(args: argparse.Namespace) -> int:
     from bridgewalk_env.gait.library import load_gait, save_gait
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
-    if args.out and Path(args.out).exists() and not args.overwrite:
-        raise ValueError(f"{args.out} exists; pass --overwrite to replace it")
     settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range)
     start = previous = None
     if args.resume:
@@ -54,7 +56,8 @@ def _optimize(args: argparse.Namespace) -> int:
     plan, record = optimize_gait(args.gait, settings=settings, workers=args.workers, start=start, previous=previous)
     if args.out:
         save_gait(plan, record, args.out)
-    print(json.dumps({k: record[k] for k in ("J_initial", "J_optimised", "evaluations", "wall_time_s")}, indent=2))
+    print(json.dumps({k: record[k] for k in ("J_initial", "J_start", "J_optimised", "evaluations", "wall_time_s")
+                      if k in record}, indent=2))
     return 0
 
 
@@ -65,19 +68,16 @@ def _tune(args: argparse.Namespace) -> int:
     from dataclasses import asdict
 
     from bridgewalk_env.control.baseline import load_baseline_gains
-    from bridgewalk_env.control.tune import GAIN_NAMES, robustness, tune_baseline
+    from bridgewalk_env.control.tune import GAIN_NAMES, robustness, tune_baseline, vector_from_gains
     from bridgewalk_env.io import write_json
     from bridgewalk_env.sim.simulator import WalkSimulator
 
-    if Path(args.out).exists() and not args.overwrite:
-        raise ValueError(f"{args.out} exists; pass --overwrite to replace it")
     for name, low in (("maxiter", 1), ("popsize", 2), ("steps", 1), ("starts", 0)):
         if getattr(args, name) < low:
             raise ValueError(f"--{name} must be >= {low}, got {getattr(args, name)}")
     shipped = load_baseline_gains(args.gait)
     seeds = (None, *range(args.starts))
-    x0 = [*shipped.kp.per_joint()[:3], *shipped.kd.per_joint()[:3], shipped.balance.torso_kp,
-          shipped.balance.torso_kd, shipped.balance.swing_velocity_gain]
+    x0 = vector_from_gains(shipped)
     before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps)
     t0 = time.perf_counter()
 

@@ -16,7 +16,7 @@ from scipy.optimize import differential_evolution
 
 from .baseline import BalanceGains, BaselineGains, JointGains
 
-__all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "robustness", "tune_baseline"]
+__all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "vector_from_gains", "robustness", "tune_baseline"]
 
 GAIN_NAMES = ("kp_hip", "kp_knee", "kp_ankle", "kd_hip", "kd_knee", "kd_ankle",
               "torso_kp", "torso_kd", "swing_velocity_gain")
@@ -32,16 +32,26 @@ def gains_from_vector(x, template: BaselineGains) -> BaselineGains:
                    balance=BalanceGains(x[6], x[7], x[8]))
 
 
-#: vertical ground force (body weights, 10-ms means) above which landings count as stamping
+def vector_from_gains(gains: BaselineGains) -> list[float]:
+    """The vector of ``GAIN_NAMES`` of ``gains`` (inverse of :func:`gains_from_vector`)."""
+    b = gains.balance
+    return [gains.kp.hip, gains.kp.knee, gains.kp.ankle, gains.kd.hip, gains.kd.knee, gains.kd.ankle,
+            b.torso_kp, b.torso_kd, b.swing_velocity_gain]
+
+
+#: vertical ground force (body weights, control-step means) above which landings count as stamping
 SOFT_LANDING = 1.5
 #: ... and this far above it the soft-landing factor is 0, body weights
 SOFT_LANDING_SPAN = 0.5
 #: relative error of the walking speed (against the plan's) at which the speed factor is 0
 SPEED_SPAN = 0.3
-#: lowest vertical ground force (body weights, 10-ms means) at which the support factor is 1
-#: (it falls linearly to 0 at no load: walking keeps a foot loaded, double support
-#: carries the body from one leg to the other)
-SUPPORT_MIN = 0.25
+#: lowest vertical ground force (body weights, control-step means) at which the support
+#: factor is 1 (it falls linearly to 0 at no load: walking keeps a foot loaded, double
+#: support carries the body from one leg to the other); the optimiser's own threshold is
+#: ``gait.inverse_dynamics.SUPPORT_MIN``
+SUPPORT_FULL = 0.25
+#: the first part of each walk the force factors ignore (the start from rest), s
+SETTLE_TIME = 0.5
 
 
 def robustness(sim, seeds, n_steps: int) -> float:
@@ -50,8 +60,8 @@ def robustness(sim, seeds, n_steps: int) -> float:
     speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off), one for soft landings (1 while
     the vertical ground force stays below ``SOFT_LANDING`` body weights, 0 at
     ``SOFT_LANDING_SPAN`` above it: walking heel strikes peak at ≈ 1.2-1.5) and one for
-    support (1 while it stays above ``SUPPORT_MIN``, 0 when no foot is loaded); forces
-    after the first 0.5 s."""
+    support (1 while it stays above ``SUPPORT_FULL``, 0 when no foot is loaded); forces
+    after the first ``SETTLE_TIME``."""
     scores = []
     for seed in seeds:
         sim.reset(seed=seed, perturb=seed is not None)
@@ -63,10 +73,11 @@ def robustness(sim, seeds, n_steps: int) -> float:
         plan_speed = sim.plan.step_length / sim.plan.step_time
         frac *= max(0.0, 1.0 - abs(out["speed"] - plan_speed) / plan_speed / SPEED_SPAN)
         grf = out["trajectory"]["grf"]
-        if len(grf) > 50:
-            vertical = grf[50:, :, 1].sum(axis=1) / sim.body.weight
+        settle = int(round(SETTLE_TIME / sim.ctrl_dt))
+        if len(grf) > settle:
+            vertical = grf[settle:, :, 1].sum(axis=1) / sim.body.weight
             frac *= max(0.0, 1.0 - max(0.0, float(vertical.max()) - SOFT_LANDING) / SOFT_LANDING_SPAN)
-            frac *= min(1.0, max(0.0, float(vertical.min())) / SUPPORT_MIN)
+            frac *= min(1.0, max(0.0, float(vertical.min())) / SUPPORT_FULL)
         scores.append(frac)
     return float(np.mean(scores))
 

@@ -22,7 +22,7 @@ from .kernels import contact_trajectory, run_prescribed
 from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
-           "standing_height", "LANDING_LOAD"]
+           "standing_height", "SUPPORT_MIN"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -109,32 +109,41 @@ def simulate_plan(plan: GaitPlan, body: HumanBody, n_steps: float = 1.0, dt: flo
     return {"t": t0 + dt * np.arange(n + 1), "q": qo, "qd": qdo, "u": uo, "grf": go, "status": status}
 
 
-#: vertical load on a foot (body weights) from which it counts as landed
-LANDING_LOAD = 0.05
-
-
 def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tuple[float, ...]:
     """Stride phases at which the right foot lands when the plan is walked by inverse dynamics.
 
     The baseline's phase reset jumps its clock to ``plan.touchdowns`` when a foot lands,
     so they must be where the plan really lands; the optimiser moves landings away from
-    the template's. One stride from the plan's start; a landing is the right foot's
-    vertical load crossing ``LANDING_LOAD`` body weights upwards.
+    the template's. A landing is the simulator's heel-strike rule (``sim.walk``): the
+    right foot's vertical load rising through ``LOAD_FRACTION`` of body weight after at
+    least ``MIN_SWING_TIME`` unloaded (a contact bounce is not a landing; unloaded since
+    the plan's start counts as long enough). Over the first stride from the plan's start
+    (each stride phase once): the plan is periodic only to J, so later strides land a
+    little later (normal: 0.097 in the first stride, 0.098-0.110 in the next three).
 
     Returns
     -------
     tuple of float, ascending stride phases in [0, 1)
+
+    Raises
+    ------
+    FloatingPointError
+        The plan diverges under inverse dynamics.
     """
-    sim = simulate_plan(plan, body, 3.0, dt)
+    from ..sim.walk import LOAD_FRACTION, MIN_SWING_TIME
+
+    sim = simulate_plan(plan, body, 2.0, dt)
     if sim["status"] != 0:
         raise FloatingPointError(f"the plan {plan.name!r} diverged under inverse dynamics")
-    load = sim["grf"][:, :2, 1].sum(axis=1) / body.weight
-    on = np.flatnonzero((load[:-1] < LANDING_LOAD) & (load[1:] >= LANDING_LOAD)) + 1
+    loaded = sim["grf"][:, :2, 1].sum(axis=1) >= LOAD_FRACTION * body.weight
     phases: list[float] = []
-    for k in on:  # 1.5 strides, so a landing at the start of the stride is seen once
-        ph = float((sim["t"][k] / plan.period) % 1.0)
-        if all(abs((ph - p + 0.5) % 1.0 - 0.5) > 0.02 for p in phases):
-            phases.append(ph)
+    unloaded_since = 0.0  # the foot may be in the air at the start: count from there
+    for k in range(1, len(loaded)):
+        if loaded[k - 1] and not loaded[k]:
+            unloaded_since = sim["t"][k]
+        elif loaded[k] and not loaded[k - 1]:
+            if sim["t"][k] - unloaded_since >= MIN_SWING_TIME or unloaded_since == 0.0:
+                phases.append(float((sim["t"][k] / plan.period) % 1.0))
     return tuple(sorted(phases))
 
 
@@ -144,12 +153,13 @@ class CostWeights:
 
     ``c`` is the paper's gain in eq. 12. The other terms are ours, added because eq. 12
     alone is indifferent to them and the optimum must still be a human walk:
-    ``step_length`` (m⁻¹) on the footstep length error, ``slip`` (m⁻¹) on how far a
-    loaded foot point slides, ``torque`` on the RMS joint torque per body weight·leg
-    length (effort; keeps the optimum gentle), ``penetration`` (m⁻¹) on the deepest
+    ``step_length`` (m⁻¹) on the footstep length error, ``slip`` (m⁻¹) on how far the
+    loaded foot points slide over the judged footsteps (summed: it doubles with two),
+    ``torque`` on the RMS joint torque per body weight·leg length (effort; keeps the
+    optimum gentle), ``penetration`` (m⁻¹) on the deepest
     contact penetration beyond 1 cm (a foot driven through the ground), ``joint_limit``
     (rad⁻¹) on the largest excursion past the body's range of motion, ``flight`` on the
-    fraction of the footstep with no foot loaded (walking has none: a walker that hops),
+    fraction of the judged time with no foot loaded (walking has none: a walker that hops),
     ``impact`` (per body weight) on the total vertical ground force above 1.5 body
     weights (walking peaks at ≈ 1.1-1.3; Winter), ``support`` (per body weight) on the
     10-ms mean vertical ground force falling below ``SUPPORT_MIN`` (walking has double

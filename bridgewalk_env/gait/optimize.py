@@ -98,8 +98,9 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
         The optimised plan; its ``touchdowns`` are where it lands under inverse dynamics
         (:func:`~bridgewalk_env.gait.inverse_dynamics.plan_landings`).
     record : dict
-        J before and after (with its terms), settings, seed, weights, evaluations,
-        wall time, package version.
+        J before (of the template: ``J_initial``; of ``start``: ``J_start``) and after
+        (with its terms), settings, seed, weights, evaluations, wall time, package
+        version, ``warnings``.
     """
     body = body or HumanBody.default()
     guess = initial_plan(name, body)
@@ -129,8 +130,13 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
     if bar is not None:
         bar.close()
     plan = plan0.with_parameters(res.x)
-    # the baseline's phase reset needs the phases where this plan really lands
-    plan = replace(plan, touchdowns=plan_landings(plan, body))
+    # the baseline's phase reset needs the phases where this plan really lands (if it
+    # diverges there, keep the result and say so)
+    warnings_ = []
+    try:
+        plan = replace(plan, touchdowns=plan_landings(plan, body))
+    except FloatingPointError as exc:
+        warnings_.append(f"touchdowns kept from the start plan: {exc}")
     j1, terms1 = footstep_cost(plan, body, weights, details=True)
     record = {
         "J_initial": float(j0), "J_optimised": float(j1),
@@ -138,10 +144,14 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
         "settings": _plain(asdict(settings)), "weights": _plain(asdict(weights)),
         "evaluations": int(res.nfev), "generations": int(res.nit), "message": str(res.message),
         "wall_time_s": time.perf_counter() - t_start, "package_version": __version__,
+        "warnings": warnings_,
     }
+    if start is not None:  # J of the plan this round started from (J_initial is the template's)
+        record["J_start"] = float(footstep_cost(start, body, weights))
     if previous is not None:
         rounds = list(previous.get("previous_rounds", []))
-        rounds.append({k: previous[k] for k in ("J_optimised", "evaluations", "generations", "settings") if k in previous})
+        rounds.append({k: previous[k] for k in ("J_optimised", "evaluations", "generations", "settings", "weights")
+                       if k in previous})
         record["previous_rounds"] = rounds
     return plan, record
 

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from bridgewalk_env.gait.inverse_dynamics import (
+    SUPPORT_MIN,
     CostWeights,
     footstep_cost,
     initial_plan,
@@ -167,7 +168,6 @@ def test_plan_validation():
 
 
 def test_tiny_de_run_is_reproducible(body):
-    from bridgewalk_env.gait.inverse_dynamics import plan_landings
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
     settings = DESettings(maxiter=1, popsize=2, seed=3)
@@ -175,7 +175,7 @@ def test_tiny_de_run_is_reproducible(body):
     p2, r2 = optimize_gait("normal", body, settings, progress=False)
     np.testing.assert_array_equal(p1.parameters, p2.parameters)
     assert r1["J_optimised"] <= r1["J_initial"] + 1e-12
-    assert p1.touchdowns == plan_landings(p1, body)  # the phase reset's targets: where it lands
+    assert r1["warnings"] == [] and p1.touchdowns != initial_plan("normal", body).touchdowns  # where it lands
     assert {"J_initial", "J_optimised", "settings", "weights", "evaluations"} <= set(r1)
 
 
@@ -231,7 +231,7 @@ def test_support_term_sees_a_plan_that_unloads_both_feet(body):
     plan = load_gait("normal")
     up = plan.with_parameters(plan.parameters + np.r_[np.zeros(plan.points.size), 0.05, 0, 0, 0, 0])
     _, terms = footstep_cost(up, body, details=True)
-    assert terms["support"] >= (3.0 * 0.3) ** 2  # no load at all for 10 ms (damping may pull a little)
+    assert terms["support"] >= (CostWeights().support * SUPPORT_MIN) ** 2  # no load for 10 ms (damping may pull)
     assert terms["flight"] > 0
     with pytest.raises(ValueError, match="footsteps"):
         CostWeights(footsteps=0)
@@ -244,3 +244,22 @@ def test_unknown_gait_name_lists_the_shipped_gaits():
 
     with pytest.raises(ValueError, match="gait must be one of"):
         BridgeWalkEnv(gait="hopping")
+
+
+def test_a_contact_bounce_is_not_a_landing(body, monkeypatch):
+    """plan_landings uses the simulator's heel-strike rule: a foot that leaves the ground
+    for less than MIN_SWING_TIME and comes back has not landed again."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+
+    plan = load_gait("normal")
+    real = ID.simulate_plan
+
+    def with_bounce(*args, **kwargs):
+        sim = real(*args, **kwargs)
+        load = sim["grf"][:, :2, 1].sum(axis=1)
+        k = int(np.flatnonzero(load > 0.5 * body.weight)[0]) + 100  # 0.1 s into a stance
+        sim["grf"][k:k + 20, :2, 1] = 0.0  # 20 ms in the air, then back
+        return sim
+
+    monkeypatch.setattr(ID, "simulate_plan", with_bounce)
+    assert ID.plan_landings(plan, body) == plan.touchdowns

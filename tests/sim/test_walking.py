@@ -22,7 +22,7 @@ def test_walks_30_steps_at_the_planned_step_length(sim):
 
 
 def test_most_perturbed_starts_complete(sim):
-    """The issue asks 18 of 20 starts; a smaller count here (measured: normal 19/20,
+    """The issue asks 18 of 20 starts; a smaller count here (measured: normal 20/20,
     legs-together 19/20)."""
     done = 0
     for seed in range(6):
