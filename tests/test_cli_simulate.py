@@ -76,17 +76,15 @@ def test_gait_tune_writes_gains_that_load(capsys, tmp_path):
     for name, (lo, hi) in zip(GAIN_NAMES, GAIN_BOUNDS):
         assert lo <= record["gains"][name] <= hi
     assert 0.0 <= record["robustness"] <= 1.0 and record["settings"]["steps"] == 2
-    # the written gains drive the simulator
+    # the written gains are the ones scored: a fresh simulator with them scores the same
     from bridgewalk_env.control.baseline import load_baseline_gains
-    from bridgewalk_env.control.tune import gains_from_vector, vector_from_gains
+    from bridgewalk_env.control.tune import gains_from_vector, robustness, vector_from_gains
     from bridgewalk_env.sim.simulator import WalkSimulator
 
     shipped = load_baseline_gains("normal")
     assert gains_from_vector(vector_from_gains(shipped), shipped) == shipped
     tuned = gains_from_vector([record["gains"][n] for n in GAIN_NAMES], shipped)
-    sim = WalkSimulator("normal", gains=tuned)
-    sim.reset()
-    assert sim.run(1)["steps_completed"] >= 0
+    assert robustness(WalkSimulator("normal", gains=tuned), (None,), 2) == record["robustness"]
     code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--out", str(target))
     assert code == 2 and "--overwrite" in err
     code, _, err = run(capsys, "gait", "tune", "--gait", "normal", "--steps", "0", "--out", str(tmp_path / "x.json"))

@@ -8,31 +8,31 @@ import json
 from pathlib import Path
 
 
+def _de_arguments(p: argparse.ArgumentParser, maxiter: int, popsize: int, seed: int, workers: int, per: str) -> None:
+    """The arguments both differential-evolution actions share (their defaults differ)."""
+    p.add_argument("--gait", choices=("normal", "legs-together"), required=True)
+    p.add_argument("--maxiter", type=int, default=maxiter, help=f"DE generations (default {maxiter})")
+    p.add_argument("--popsize", type=int, default=popsize, help=f"DE population per {per} (default {popsize})")
+    p.add_argument("--seed", type=int, default=seed, help=f"DE seed (default {seed})")
+    p.add_argument("--workers", type=int, default=workers, help=f"processes (-1: all cores; default {workers})")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
     p = sub.add_parser("optimize", help="optimise the supporting points of a gait (DE, eq. 12)")
-    p.add_argument("--gait", choices=("normal", "legs-together"), required=True)
-    p.add_argument("--maxiter", type=int, default=80, help="DE generations (default 80)")
-    p.add_argument("--popsize", type=int, default=8, help="DE population per parameter (default 8)")
-    p.add_argument("--seed", type=int, default=1, help="DE seed (default 1)")
-    p.add_argument("--workers", type=int, default=-1, help="processes (-1: all cores; default -1)")
+    _de_arguments(p, maxiter=80, popsize=8, seed=1, workers=-1, per="parameter")
     p.add_argument("--joint-range", type=float, default=6.0,
                    help="half-width of the search box around each supporting point, deg (default 6)")
     p.add_argument("--continue", dest="resume", action="store_true",
                    help="start from the shipped gait file (box centred on it) instead of the template")
     p.add_argument("--out", metavar="JSON", help="write the gait file here (default: print the record only)")
-    p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
     p.set_defaults(_run=_optimize)
     t = sub.add_parser("tune", help="tune the baseline's gains on rigid ground (DE, control/tune.py)")
-    t.add_argument("--gait", choices=("normal", "legs-together"), required=True)
-    t.add_argument("--maxiter", type=int, default=12, help="DE generations (default 12)")
-    t.add_argument("--popsize", type=int, default=6, help="DE population per gain (default 6)")
-    t.add_argument("--seed", type=int, default=0, help="DE seed (default 0)")
+    _de_arguments(t, maxiter=12, popsize=6, seed=0, workers=1, per="gain")
     t.add_argument("--steps", type=int, default=20, help="footsteps per start (default 20)")
     t.add_argument("--starts", type=int, default=6, help="perturbed starts besides the nominal one (default 6)")
-    t.add_argument("--workers", type=int, default=1, help="processes (-1: all cores; default 1)")
     t.add_argument("--out", metavar="JSON", required=True, help="write the tuned gains and the record here")
-    t.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
     t.set_defaults(_run=_tune)
 
 

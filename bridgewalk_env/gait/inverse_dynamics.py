@@ -114,12 +114,12 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
 
     The baseline's phase reset jumps its clock to ``plan.touchdowns`` when a foot lands,
     so they must be where the plan really lands; the optimiser moves landings away from
-    the template's. A landing is the simulator's heel-strike rule (``sim.walk``): the
-    right foot's vertical load rising through ``LOAD_FRACTION`` of body weight after at
-    least ``MIN_SWING_TIME`` unloaded (a contact bounce is not a landing; unloaded since
-    the plan's start counts as long enough). Over the first stride from the plan's start
-    (each stride phase once): the plan is periodic only to J, so later strides land a
-    little later (normal: 0.097 in the first stride, 0.098-0.110 in the next three).
+    the template's. A landing is the simulator's heel-strike rule
+    (:func:`~bridgewalk_env.analysis.stability.detect_heel_strikes`: the right foot's
+    vertical load rising through 5 % of body weight after at least 0.1 s unloaded, so a
+    contact bounce is not a landing). Over the first stride from the plan's start (each
+    stride phase once): the plan is periodic only to J, so later strides land a little
+    later (normal: 0.097 in the first stride, 0.098-0.110 in the next three).
 
     Returns
     -------
@@ -130,21 +130,15 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     FloatingPointError
         The plan diverges under inverse dynamics.
     """
-    from ..sim.walk import LOAD_FRACTION, MIN_SWING_TIME
+    from ..analysis.stability import detect_heel_strikes
 
     sim = simulate_plan(plan, body, 2.0, dt)
     if sim["status"] != 0:
         raise FloatingPointError(f"the plan {plan.name!r} diverged under inverse dynamics")
-    loaded = sim["grf"][:, :2, 1].sum(axis=1) >= LOAD_FRACTION * body.weight
-    phases: list[float] = []
-    unloaded_since = 0.0  # the foot may be in the air at the start: count from there
-    for k in range(1, len(loaded)):
-        if loaded[k - 1] and not loaded[k]:
-            unloaded_since = sim["t"][k]
-        elif loaded[k] and not loaded[k - 1]:
-            if sim["t"][k] - unloaded_since >= MIN_SWING_TIME or unloaded_since == 0.0:
-                phases.append(float((sim["t"][k] / plan.period) % 1.0))
-    return tuple(sorted(phases))
+    t = sim["t"][:-1]  # a landing at the start of the substep whose force first carries load
+    feet = sim["grf"].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy): heel + toe
+    index, foot = detect_heel_strikes(t, feet, body.weight)
+    return tuple(sorted(float((t[k] / plan.period) % 1.0) for k in index[foot == 0]))
 
 
 @dataclass(frozen=True)
@@ -213,9 +207,8 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
         return (FAIL_COST, {"failed": True}) if details else FAIL_COST
     c = weights.c
     ends = [int(round(i * plan.step_time / dt)) for i in range(weights.footsteps + 1)]
-    d = np.mean([q[b] - q[a] for a, b in zip(ends[:-1], ends[1:])], axis=0)  # mean over the footsteps
-    d2 = np.mean([(q[b] - q[a]) ** 2 for a, b in zip(ends[:-1], ends[1:])], axis=0)
-    dd2 = np.mean([(qd[b] - qd[a]) ** 2 for a, b in zip(ends[:-1], ends[1:])], axis=0)
+    dq, dqd = np.diff(q[ends], axis=0), np.diff(qd[ends], axis=0)  # (footsteps, 9) end-minus-start
+    d, d2, dd2 = dq.mean(axis=0), (dq**2).mean(axis=0), (dqd**2).mean(axis=0)  # means over the footsteps
     terms = {
         "y2": c**2 * d2[1], "y2_dot": c**2 * dd2[1], "x2_dot": c**2 * dd2[0],
         "phi2": c**2 * d2[2], "phi2_dot": c**2 * dd2[2], "phi2_range": float(np.ptp(q[:, 2])),

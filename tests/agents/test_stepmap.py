@@ -13,17 +13,17 @@ from bridgewalk_env.gait.library import load_gait
 #: substep grid re-aligned at the section) gave 0.682 for the baseline before the gait
 #: re-optimisation; for the re-tuned one it does not converge (SIMULATOR_MAP_OPEN) while this
 #: env map gives 0.588, confirmed by eps/10 and by the decay of perturbations (slow test).
-#: Tolerance of the agreement. With zero residual the env's loop is the simulator's, bit
-#: for bit; what differs is the map: analysis.stability differentiates one stride with the
-#: substep grid re-aligned at its section, while here the walk keeps its own, drifting
-#: alignment. A broken Jacobian (a factor 2 in the step, a sign, a missing coordinate)
-#: moves it by far more than 0.1.
-TOL = 0.1
 SIMULATOR_MAP_OPEN = pytest.mark.xfail(strict=True, reason=(
     "open: the substep-aligned stride map of analysis.stability does not converge to a fixed point "
     "for the re-tuned normal baseline (residual 0.03 after 80 iterations, |lambda| 1.33 in the joint "
     "rates there) while the walk is stable: this env map gives 0.588, eps/10 0.588, perturbation "
     "decay 0.585-0.595 per stride (docs/experiments.md)"))
+#: Tolerance of the agreement with that map, once it converges. With zero residual the
+#: env's loop is the simulator's, bit for bit; what differs is the map: analysis.stability
+#: differentiates one stride with the substep grid re-aligned at its section, while here
+#: the walk keeps its own, drifting alignment. A broken Jacobian (a factor 2 in the step,
+#: a sign, a missing coordinate) moves it by far more than 0.1.
+TOL = 0.1
 
 
 class _Policy:
