@@ -10,6 +10,7 @@ human walk.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -117,9 +118,13 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     the template's. A landing is the simulator's heel-strike rule
     (:func:`~bridgewalk_env.analysis.stability.detect_heel_strikes`: the right foot's
     vertical load rising through 5 % of body weight after at least 0.1 s unloaded, so a
-    contact bounce is not a landing). Over the first stride from the plan's start (each
-    stride phase once): the plan is periodic only to J, so later strides land a little
-    later (normal: 0.097 in the first stride, 0.098-0.110 in the next three).
+    contact bounce is not a landing). Each stride phase is taken the first time the plan
+    lands there: over the first stride from the plan's start (the plan is periodic only
+    to J, so later strides land a little later: normal 0.097 in the first stride,
+    0.098-0.110 in the next three), and from the second stride for a landing the first
+    cannot show — both feet count as down when the walk starts, so a foot that lands
+    within 0.1 s of the start (legs-together: the joining foot at phase ≈ 0) is not
+    seen landing there.
 
     Returns
     -------
@@ -132,13 +137,17 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     """
     from ..analysis.stability import detect_heel_strikes
 
-    sim = simulate_plan(plan, body, 2.0, dt)
+    sim = simulate_plan(plan, body, 4.0, dt)
     if sim["status"] != 0:
         raise FloatingPointError(f"the plan {plan.name!r} diverged under inverse dynamics")
     t = sim["t"][:-1]  # a landing at the start of the substep whose force first carries load
     feet = sim["grf"].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy): heel + toe
     index, foot = detect_heel_strikes(t, feet, body.weight)
-    return tuple(sorted(float((t[k] / plan.period) % 1.0) for k in index[foot == 0]))
+    times = t[index[foot == 0]]
+    first = [float(s / plan.period) for s in times if s < plan.period]
+    second = [float(s / plan.period - 1.0) for s in times if plan.period <= s < 2 * plan.period]
+    seen = lambda phase: any(abs((phase - f + 0.5) % 1.0 - 0.5) < 0.05 for f in first)  # noqa: E731
+    return tuple(sorted(phase % 1.0 for phase in first + [p for p in second if not seen(p)]))
 
 
 @dataclass(frozen=True)
@@ -159,7 +168,13 @@ class CostWeights:
     10-ms mean vertical ground force falling below ``SUPPORT_MIN`` (walking has double
     support: the trailing foot carries load until the leading heel has landed; the
     ``flight`` term alone let the plan unload both feet for a few ms before heel strike).
-    ``footsteps`` is how many footsteps from the plan's start are judged (not a weight).
+    ``swings`` on each lift-off per foot missing or extra against the gait's template
+    (legs-together: two per stride — the joining foot must touch down beside the other
+    before it leads; without the term the optimiser merged the two swings into one
+    long swing past the stance foot, a normal walk). ``footsteps`` is how many
+    footsteps from the plan's start are judged (not a weight). ``normative`` (rad⁻¹) on
+    the largest excursion of the right leg's joints past ``NORMATIVE_DEG``, the envelope
+    of walking (the range of motion of ``joint_limit`` is wider).
     """
 
     c: float = 10.0
@@ -171,12 +186,47 @@ class CostWeights:
     flight: float = 10.0
     impact: float = 3.0
     support: float = 3.0
+    swings: float = 3.0
+    normative: float = 20.0
     footsteps: int = 2
 
     def __post_init__(self) -> None:
         if not 1 <= self.footsteps <= 10:
             raise ValueError(f"footsteps must lie in [1, 10], got {self.footsteps}")
 
+
+@lru_cache(maxsize=None)
+def _template_swings(name: str) -> int | None:
+    """Swings per leg per stride of gait ``name``'s template (None: not a known gait)."""
+    from .template import GAITS, load_template
+
+    return len(load_template(name)[0].swings) if name in GAITS else None
+
+
+def _swing_count_error(name: str, grf: np.ndarray, weight: float, footsteps: int) -> float:
+    """Lift-offs per foot missing or extra over the judged footsteps against the gait's
+    template (0 for a plan of no known gait). A foot is loaded above the simulator's
+    heel-strike threshold (:data:`~bridgewalk_env.sim.walk.LOAD_FRACTION`); a bounce
+    after a landing is an extra lift-off."""
+    from ..sim.walk import LOAD_FRACTION
+
+    swings = _template_swings(name)
+    if swings is None:
+        return 0.0
+    expected = swings * footsteps / 2.0
+    slack = 0.5 * (footsteps % 2)  # an odd count of footsteps ends mid-stride
+    error = 0.0
+    for foot in (slice(0, 2), slice(2, 4)):
+        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+        lift_offs = int(np.count_nonzero(loaded[:-1] & ~loaded[1:]))
+        error += max(0.0, abs(lift_offs - expected) - slack)
+    return error
+
+
+#: envelope of the joint angles of walking (hip, knee, ankle of one leg; deg, (low, high)):
+#: hip flexion peaks at ≈ 30-35° in late swing, knee flexion at 60-70° in swing, ankle
+#: dorsiflexion ≈ 10-20°, plantarflexion 15-25° (DATA.md: Perry, Winter), with a margin
+NORMATIVE_DEG = ((-20.0, 35.0), (-75.0, 5.0), (-30.0, 20.0))
 
 #: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
 SUPPORT_MIN = 0.3
@@ -230,9 +280,13 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     window = max(1, int(round(0.01 / dt)))
     mean10 = np.convolve(vertical, np.ones(window) / window, mode="valid")
     terms["support"] = (weights.support * max(0.0, SUPPORT_MIN - float(mean10.min()))) ** 2
+    terms["swings"] = (weights.swings * _swing_count_error(plan.name, sim["grf"], body.weight, weights.footsteps)) ** 2
     limits = np.array(body.config.joint_limits_deg.radians())
     beyond = np.maximum(q[:, 3:] - limits[:, 1], limits[:, 0] - q[:, 3:]).max()
     terms["joint_limit"] = (weights.joint_limit * max(0.0, float(beyond))) ** 2
+    envelope = np.radians(NORMATIVE_DEG)
+    past = np.maximum(q[:, 3:6] - envelope[:, 1], envelope[:, 0] - q[:, 3:6]).max()
+    terms["normative"] = (weights.normative * max(0.0, float(past))) ** 2
     u_rms = np.sqrt(np.mean(sim["u"] ** 2))
     terms["torque"] = weights.torque * u_rms / (body.weight * body.config.leg_length)
     total = float(sum(terms.values()))

@@ -58,6 +58,14 @@ class GaitTemplate:
         The smoothed hip-height curve's variation about its mean is scaled by this before
         it is lowered to reach (1: as smoothed; > 1 a larger vertical bob, straighter
         mid-stance knees).
+    speed_swing : float
+        Relative amplitude of the hip's forward-speed variation, once per footstep,
+        slowest at ``slow_phase`` (0: constant speed a/T). A body vaulting over a stance
+        leg slows as it rises and speeds up as it falls (inverted pendulum): over the
+        long single support of a slow gait a constant speed is far from what gravity
+        gives (at 0.61 m/s a 2-cm rise takes 0.39 of the 0.37 m²/s² of v²).
+    slow_phase : float
+        Stride phase in [0, 1) at which the hip is slowest.
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -71,6 +79,8 @@ class GaitTemplate:
     lift_peak: float = 0.5
     smooth_descent: bool = False
     bob_scale: float = 1.0
+    speed_swing: float = 0.0
+    slow_phase: float = 0.0
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -91,7 +101,8 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     deg = np.radians
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
-                       cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale)
+                       cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
+                       cfg.speed_swing, cfg.slow_phase)
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -117,6 +128,8 @@ class _TemplateConfig:
     lift_peak: float = 0.5
     smooth_descent: bool = False
     bob_scale: float = 1.0
+    speed_swing: float = 0.0
+    slow_phase: float = 0.0
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -135,6 +148,8 @@ class _TemplateConfig:
         check_range("lift", self.lift, 0.0, 0.3)
         check_range("stance_knee_deg", self.stance_knee_deg, 0.0, 60.0)
         check_range("bob_scale", self.bob_scale, 0.0, 5.0)
+        check_range("speed_swing", self.speed_swing, 0.0, 0.9)
+        check_range("slow_phase", self.slow_phase, 0.0, 1.0, high_open=True)
         check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
             raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
@@ -167,29 +182,45 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
         if state is not None:  # swinging from x0 to x0 + adv·a
             s0, s1, adv, x0 = state
             u = (t - s0) / (s1 - s0)
-            p_start = _rocker_ankle(toe, tpl.toe_pitch, x0, cfg.ankle_height)
+            toe_pitch = tpl.toe_pitch * _rocker_scale(tpl, _stance_before(tpl, s0))
+            p_start = _rocker_ankle(toe, toe_pitch, x0, cfg.ankle_height)
             p_end = _rocker_ankle(heel, tpl.heel_pitch, x0 + adv * a, cfg.ankle_height)
             ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * _smooth(u)
             descent = _smooth(u) if tpl.smooth_descent else u
             # lift: sin² bump with its peak moved to lift_peak (u ** p = ½ there)
             bump = np.sin(np.pi * u ** (np.log(0.5) / np.log(tpl.lift_peak))) ** 2
             ankle[i, 1] = p_start[1] + (p_end[1] - p_start[1]) * descent + tpl.lift * bump
-            pitch[i] = tpl.toe_pitch + (tpl.heel_pitch - tpl.toe_pitch) * _smooth(u)
+            pitch[i] = toe_pitch + (tpl.heel_pitch - toe_pitch) * _smooth(u)
             continue
         # stance: time since the last landing and until the next lift-off
         since = min(((t - s1) % 1.0) for (s0, s1, _) in tpl.swings)
         until = min(((s0 - t) % 1.0) for (s0, s1, _) in tpl.swings)
-        if since < tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
-            th = tpl.heel_pitch * (1.0 - _smooth(since / tpl.heel_rocker))
+        k = _rocker_scale(tpl, since + until)  # a foot that only taps the ground rolls less
+        if since < k * tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
+            th = tpl.heel_pitch * (1.0 - _smooth(since / (k * tpl.heel_rocker)))
             ankle[i] = _rocker_ankle(heel, th, x0, cfg.ankle_height)
             pitch[i] = th
-        elif until < tpl.toe_rocker:  # forefoot rocker: 0 -> toe_pitch about the toe
-            th = tpl.toe_pitch * (1.0 - _smooth(until / tpl.toe_rocker))
+        elif until < k * tpl.toe_rocker:  # forefoot rocker: 0 -> toe_pitch about the toe
+            th = k * tpl.toe_pitch * (1.0 - _smooth(until / (k * tpl.toe_rocker)))
             ankle[i] = _rocker_ankle(toe, th, x0, cfg.ankle_height)
             pitch[i] = th
         else:
             ankle[i] = (x0, cfg.ankle_height)
     return ankle, pitch
+
+
+def _stance_before(tpl: GaitTemplate, s0: float) -> float:
+    """Stride phase the foot has stood before the swing that starts at ``s0``."""
+    return min(((s0 - s1) % 1.0) for (_, s1, _) in tpl.swings)
+
+
+def _rocker_scale(tpl: GaitTemplate, stance: float) -> float:
+    """Heel and forefoot rockers (durations and toe-off pitch) scaled down for a stance
+    shorter than both together: a foot that only taps the ground between two swings (the
+    joining foot of the legs-together gait, which leads next) cannot roll over heel and
+    toe, and a full toe-off pitch right after its landing would be a jump in the foot's
+    attitude."""
+    return min(1.0, stance / (tpl.heel_rocker + tpl.toe_rocker))
 
 
 def _rocker_ankle(point, pitch, x_flat, ankle_height):
@@ -222,14 +253,13 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_l
     l1, l2 = cfg.length("thigh"), cfg.length("shank")
     tau = np.arange(n) / n
     a = step_length
-    speed = a / step_time
     feet = [_foot_path(tpl, tau, body, a), _foot_path(tpl, tau + 0.5, body, a)]
     # the left foot's footholds are half a stride later: shift them back by the advance
     # per half stride (one step length) so both legs share one ground frame
     feet[1][0][:, 0] -= a
     in_stance = [np.array([not any(s0 < t < s1 for (s0, s1, _) in tpl.swings) for t in np.mod(tau + sh, 1)])
                  for sh in (0.0, 0.5)]
-    x_hip = speed * 2 * step_time * tau + _hip_offset(tpl, a)
+    x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
     y_hip = np.full(n, np.inf)
     for (ankle, _), st in zip(feet, in_stance):
@@ -249,6 +279,17 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_l
     th, sh = _leg_ik(hip, ankle, l1, l2)
     psi = np.column_stack([th, sh - th, pitch - sh])
     return tau, psi, hip
+
+
+def _hip_x(tpl: GaitTemplate, tau: np.ndarray, a: float) -> np.ndarray:
+    """Hip x over the stride phases tau (m, right leg's frame): mean speed a/T, its
+    variation ``speed_swing`` once per footstep, slowest at ``slow_phase``.
+
+    ẋ = (a/T)(1 − s cos(4π(τ − τ_slow))), so x = 2a τ − (s a / 2π) sin(4π(τ − τ_slow)) + x0;
+    the offset keeps x at τ = 0 where :func:`_hip_offset` puts it.
+    """
+    wave = lambda t: np.sin(4 * np.pi * (t - tpl.slow_phase))  # noqa: E731
+    return 2 * a * tau - tpl.speed_swing * a / (2 * np.pi) * (wave(tau) - wave(0.0)) + _hip_offset(tpl, a)
 
 
 def _hip_offset(tpl: GaitTemplate, a: float) -> float:
@@ -301,8 +342,8 @@ def template_plan(name: str, body: HumanBody, path=None):
     points = fit_supporting_points(tau, psi, st["n_points"], stride)
     phases = np.arange(st["n_points"]) / st["n_points"]
     com_above_hip = body.config.segments.torso.com_fraction * body.config.length("torso")
-    dy = (hip[1, 1] - hip[-1, 1]) / (2 * stride / n_fine)  # periodic central difference
-    torso = np.array([hip[0, 1] + com_above_hip, 0.0, st["step_length"] / st["step_time"], dy, 0.0])
+    dx, dy = (hip[1] - hip[-1] + [2 * st["step_length"], 0.0]) / (2 * stride / n_fine)  # periodic central difference
+    torso = np.array([hip[0, 1] + com_above_hip, 0.0, dx, dy, 0.0])
     touchdowns = tuple(float(s1 % 1.0) for (_, s1, _) in tpl.swings)
     return GaitPlan(name, st["step_time"], phases, points, torso, st["step_length"], touchdowns,
                     {"template": tpl, "x_hip0": float(hip[0, 0])})
