@@ -20,10 +20,10 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 267.1, knee: 1134.1, ankle: 760.4}
-  kd: {hip: 48.69, knee: 64.75, ankle: 54.06}
+  kp: {hip: 1017.4422, knee: 676.6165, ankle: 809.4979}
+  kd: {hip: 82.4208, knee: 81.2861, ankle: 2.5476}
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
   balance:
-    torso_kp: 421.1
-    torso_kd: 66.99
-    swing_velocity_gain: 0.263
+    torso_kp: 841.6759
+    torso_kd: 101.9829
+    swing_velocity_gain: 0.0407
