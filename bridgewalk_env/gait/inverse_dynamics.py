@@ -173,8 +173,9 @@ class CostWeights:
     before it leads; without the term the optimiser merged the two swings into one
     long swing past the stance foot, a normal walk). ``footsteps`` is how many
     footsteps from the plan's start are judged (not a weight). ``normative`` (rad⁻¹) on
-    the largest excursion of the right leg's joints past ``NORMATIVE_DEG``, the envelope
-    of walking (the range of motion of ``joint_limit`` is wider).
+    how far the right leg's joint extremes lie outside the bands of walking
+    (``NORMATIVE_DEG``: each joint's smallest and largest angle over the judged
+    footsteps; summed over joints; the range of motion of ``joint_limit`` is wider).
     """
 
     c: float = 10.0
@@ -223,10 +224,13 @@ def _swing_count_error(name: str, grf: np.ndarray, weight: float, footsteps: int
     return error
 
 
-#: envelope of the joint angles of walking (hip, knee, ankle of one leg; deg, (low, high)):
-#: hip flexion peaks at ≈ 30-35° in late swing, knee flexion at 60-70° in swing, ankle
-#: dorsiflexion ≈ 10-20°, plantarflexion 15-25° (DATA.md: Perry, Winter), with a margin
-NORMATIVE_DEG = ((-20.0, 35.0), (-75.0, 5.0), (-30.0, 20.0))
+#: bands of the extremes of the joint angles of walking, deg: per joint (hip, knee, ankle)
+#: ((lowest min, highest min), (lowest max, highest max)). DATA.md (Perry, Winter): hip
+#: extends ≈ 10° at toe-off and flexes ≈ 20-30° in late swing; the knee flexes 60-70° in
+#: swing and nearly straightens at heel strike; the ankle dorsiflexes ≈ 10° in late stance
+#: and plantarflexes 15-25° after toe-off; each band a few degrees inside the normative
+#: ranges that tests/gait checks
+NORMATIVE_DEG = (((-20.0, -5.0), (18.0, 35.0)), ((-75.0, -55.0), (-30.0, 0.0)), ((-30.0, -8.0), (5.0, 20.0)))
 
 #: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
 SUPPORT_MIN = 0.3
@@ -284,9 +288,10 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     limits = np.array(body.config.joint_limits_deg.radians())
     beyond = np.maximum(q[:, 3:] - limits[:, 1], limits[:, 0] - q[:, 3:]).max()
     terms["joint_limit"] = (weights.joint_limit * max(0.0, float(beyond))) ** 2
-    envelope = np.radians(NORMATIVE_DEG)
-    past = np.maximum(q[:, 3:6] - envelope[:, 1], envelope[:, 0] - q[:, 3:6]).max()
-    terms["normative"] = (weights.normative * max(0.0, float(past))) ** 2
+    bands = np.radians(NORMATIVE_DEG)  # (joint, min/max, low/high)
+    extremes = np.stack([q[:, 3:6].min(axis=0), q[:, 3:6].max(axis=0)], axis=1)  # (joint, min/max)
+    outside = np.maximum(0.0, np.maximum(bands[..., 0] - extremes, extremes - bands[..., 1])).sum()
+    terms["normative"] = (weights.normative * float(outside)) ** 2
     u_rms = np.sqrt(np.mean(sim["u"] ** 2))
     terms["torque"] = weights.torque * u_rms / (body.weight * body.config.leg_length)
     total = float(sum(terms.values()))
