@@ -20,10 +20,10 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 1017.4422, knee: 676.6165, ankle: 809.4979}
-  kd: {hip: 82.4208, knee: 81.2861, ankle: 2.5476}
+  kp: {hip: 948.7939, knee: 605.7379, ankle: 809.4480}
+  kd: {hip: 15.2305, knee: 48.7609, ankle: 45.7638}
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
   balance:
-    torso_kp: 841.6759
-    torso_kd: 101.9829
-    swing_velocity_gain: 0.0407
+    torso_kp: 1490.5974
+    torso_kd: 102.8730
+    swing_velocity_gain: 0.1228

@@ -102,9 +102,7 @@ def test_prescribed_simulation_follows_the_plan_and_its_torques_match(plan, body
     np.testing.assert_allclose(sim["u"][i], u, rtol=0.05, atol=3.0)  # substep average vs instant
 
 
-@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
-    strict=True, reason="open (issue 4): the legs-together plan lands its right foot at stride phase "
-    "0.35 under inverse dynamics, its touchdowns say 0.22 and 0.0 (the template's)"))])
+@pytest.mark.parametrize("name", GAITS)
 def test_planned_touchdowns_are_where_the_plan_lands(body, name):
     """The baseline's phase reset jumps the clock to ``plan.touchdowns`` when a foot lands,
     so they must be where the right foot lands under inverse dynamics (the optimiser moves
@@ -122,8 +120,13 @@ def test_planned_touchdowns_are_where_the_plan_lands(body, name):
 
 @pytest.mark.parametrize("name", GAITS)
 def test_optimised_gait_beats_its_initial_guess_tenfold(name, body):
-    j0 = footstep_cost(initial_plan(name, body), body)
-    j1 = footstep_cost(load_gait(name), body)
+    """J of the shipped plan and of its template, both under the weights the plan was
+    optimised with (recorded in its file: legs-together is judged over four footsteps,
+    normal over two)."""
+    plan = load_gait(name)
+    weights = CostWeights(**plan.meta["optimisation"]["weights"])
+    j0 = footstep_cost(initial_plan(name, body), body, weights)
+    j1 = footstep_cost(plan, body, weights)
     assert j1 * 10 <= j0, (j0, j1)
 
 
