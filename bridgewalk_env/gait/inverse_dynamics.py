@@ -117,9 +117,13 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     the template's. A landing is the simulator's heel-strike rule
     (:func:`~bridgewalk_env.analysis.stability.detect_heel_strikes`: the right foot's
     vertical load rising through 5 % of body weight after at least 0.1 s unloaded, so a
-    contact bounce is not a landing). Over the first stride from the plan's start (each
-    stride phase once): the plan is periodic only to J, so later strides land a little
-    later (normal: 0.097 in the first stride, 0.098-0.110 in the next three).
+    contact bounce is not a landing). Each stride phase is taken the first time the plan
+    lands there: over the first stride from the plan's start (the plan is periodic only
+    to J, so later strides land a little later: normal 0.097 in the first stride,
+    0.098-0.110 in the next three), and from the second stride for a landing the first
+    cannot show — both feet count as down when the walk starts, so a foot that lands
+    within 0.1 s of the start (legs-together: the joining foot at phase ≈ 0) is not
+    seen landing there.
 
     Returns
     -------
@@ -132,13 +136,17 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     """
     from ..analysis.stability import detect_heel_strikes
 
-    sim = simulate_plan(plan, body, 2.0, dt)
+    sim = simulate_plan(plan, body, 4.0, dt)
     if sim["status"] != 0:
         raise FloatingPointError(f"the plan {plan.name!r} diverged under inverse dynamics")
     t = sim["t"][:-1]  # a landing at the start of the substep whose force first carries load
     feet = sim["grf"].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy): heel + toe
     index, foot = detect_heel_strikes(t, feet, body.weight)
-    return tuple(sorted(float((t[k] / plan.period) % 1.0) for k in index[foot == 0]))
+    times = t[index[foot == 0]]
+    first = [float(s / plan.period) for s in times if s < plan.period]
+    second = [float(s / plan.period - 1.0) for s in times if plan.period <= s < 2 * plan.period]
+    seen = lambda phase: any(abs((phase - f + 0.5) % 1.0 - 0.5) < 0.05 for f in first)  # noqa: E731
+    return tuple(sorted(phase % 1.0 for phase in first + [p for p in second if not seen(p)]))
 
 
 @dataclass(frozen=True)

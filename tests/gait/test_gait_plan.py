@@ -263,3 +263,29 @@ def test_a_contact_bounce_is_not_a_landing(body, monkeypatch):
 
     monkeypatch.setattr(ID, "simulate_plan", with_bounce)
     assert ID.plan_landings(plan, body) == plan.touchdowns
+
+
+def test_a_landing_right_after_the_start_is_taken_from_the_second_stride(body, monkeypatch):
+    """Both feet count as down when a walk starts, so a foot landing within 0.1 s of the
+    plan's start is not seen landing in the first stride; plan_landings takes that phase
+    from the second stride, and does not repeat phases the first stride shows."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+
+    plan = load_gait("normal")  # the right foot swings from phase 0.6 and lands at ≈ 0.097
+    real = ID.simulate_plan
+    touch = (0.03, 0.05)  # s after each stride start: a brief touch at phase ≈ 0.027
+
+    def with_touch(*args, **kwargs):
+        sim = real(*args, **kwargs)
+        for k in range(int(sim["t"][-1] / plan.period) + 1):
+            i0, i1 = (int(round((k * plan.period + s) / 1e-3)) for s in touch)
+            sim["grf"][i0:i1, 0, 1] = 0.5 * body.weight
+        return sim
+
+    monkeypatch.setattr(ID, "simulate_plan", with_touch)
+    landings = ID.plan_landings(plan, body)
+    # the touch is 0.03 s after the start in the first stride (not a landing), 0.6 stride
+    # after lift-off in the second; the heel strike that follows it 57 ms later is no landing
+    assert len(landings) == 1 and landings[0] == pytest.approx(touch[0] / plan.period, abs=2e-3)
+    monkeypatch.setattr(ID, "simulate_plan", real)
+    assert ID.plan_landings(plan, body) == plan.touchdowns  # the first stride's, not repeated
