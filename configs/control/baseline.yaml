@@ -11,6 +11,12 @@
 # (`bridgewalk gait tune --gait normal --maxiter 15 --popsize 6 --seed 0`, started from the
 # previous gains; robustness 0.884, 430 s on one core; the factors above plus a support
 # factor: 1 while the vertical ground force stays above 0.25 BW, 0 at no load).
+# legs-together: tuned for the plan of 2026-12 (template with a varying hip speed, judged
+# over four footsteps) with the graded score (each factor exp(-3 d) instead of max(0, 1 - d):
+# with the clipped factors every candidate scored 0 for this plan), 3 perturbed starts, three
+# rounds, each started from the previous gains: `bridgewalk gait tune --gait legs-together
+# --graded --starts 3 --workers -1` (defaults: 0.0 -> 0.053), then `--maxiter 20 --popsize 8
+# --seed 1` (0.062), then `--maxiter 30 --popsize 10 --seed 2` (0.234, 334 s on two cores).
 normal:
   kp: {hip: 1329.5174, knee: 1169.6506, ankle: 495.4586}   # N m/rad
   kd: {hip: 19.3608, knee: 105.1682, ankle: 17.3403}       # N m s/rad
@@ -20,10 +26,10 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 948.7939, knee: 605.7379, ankle: 809.4480}
-  kd: {hip: 15.2305, knee: 48.7609, ankle: 45.7638}
+  kp: {hip: 983.4291, knee: 547.0211, ankle: 799.9492}
+  kd: {hip: 9.3757, knee: 37.3347, ankle: 45.0893}
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
   balance:
-    torso_kp: 1490.5974
-    torso_kd: 102.8730
-    swing_velocity_gain: 0.1228
+    torso_kp: 705.4081
+    torso_kd: 108.6600
+    swing_velocity_gain: 0.0534
