@@ -112,3 +112,48 @@ def test_gait_optimize_continues_from_the_shipped_gait(capsys, tmp_path):
     # the search box is centred on the shipped plan (default half-width 6 deg)
     moved = np.abs(result.points - load_gait("normal").points)
     assert np.degrees(moved).max() <= 6.0 + 1e-9
+
+
+def test_gait_optimize_takes_cost_weights(capsys, tmp_path):
+    """--weight KEY=VALUE reaches the footstep cost and its record; a bad key lists the keys."""
+    target = tmp_path / "g.json"
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", "--weight", "hops=1", "--out", str(target))
+    assert code == 2 and "footsteps" in err and "impact" in err and not target.exists()
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", "--weight", "impact=-1", "--out", str(target))
+    assert code == 2 and ">= 0" in err and not target.exists()
+    code, out, err = run(capsys, "gait", "optimize", "--gait", "normal", "--maxiter", "1", "--popsize", "2",
+                         "--workers", "1", "--weight", "footsteps=3", "--weight", "impact=7", "--out", str(target))
+    assert code == 0, err
+    weights = json.loads(target.read_text())["optimisation"]["weights"]
+    assert weights["footsteps"] == 3 and weights["impact"] == 7.0 and weights["slip"] == 20.0
+
+
+def test_graded_robustness_ranks_a_stamping_walker_above_a_fall():
+    """The clipped score gives 0 to a walker that stamps at 2.2 body weights and to one that
+    falls at once; the graded one ranks them, and both give 1 to an ideal walk."""
+    from types import SimpleNamespace
+
+    from bridgewalk_env.control.tune import robustness
+
+    plan = SimpleNamespace(step_length=0.55, step_time=0.55)
+    body = SimpleNamespace(weight=700.0)
+
+    class Fake:
+        def __init__(self, steps, peak):
+            self.plan, self.body, self.ctrl_dt, self.steps, self.peak = plan, body, 0.01, steps, peak
+
+        def reset(self, seed=None, perturb=False):
+            pass
+
+        def run(self, n, record=False):
+            grf = np.zeros((200, 2, 2))
+            grf[:, 0, 1] = 0.5 * body.weight
+            grf[120, 0, 1] = self.peak * body.weight
+            return {"steps_completed": self.steps, "step_length_mean": 0.55 if self.steps else None,
+                    "speed": 1.0 if self.steps else 0.0, "trajectory": {"grf": grf}}
+
+    ideal, stamps, falls = Fake(10, 1.2), Fake(10, 2.2), Fake(0, 1.2)
+    assert robustness(ideal, (None,), 10) == robustness(ideal, (None,), 10, graded=True) == 1.0
+    assert robustness(stamps, (None,), 10) == 0.0 == robustness(falls, (None,), 10)
+    graded = robustness(stamps, (None,), 10, graded=True)
+    assert graded == pytest.approx(np.exp(-3 * 0.7 / 0.5)) and graded > robustness(falls, (None,), 10, graded=True)

@@ -26,12 +26,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="half-width of the search box around each supporting point, deg (default 6)")
     p.add_argument("--continue", dest="resume", action="store_true",
                    help="start from the shipped gait file (box centred on it) instead of the template")
+    p.add_argument("--weight", action="append", default=[], metavar="KEY=VALUE",
+                   help="a footstep-cost weight other than its default (CostWeights; repeatable)")
     p.add_argument("--out", metavar="JSON", help="write the gait file here (default: print the record only)")
     p.set_defaults(_run=_optimize)
     t = sub.add_parser("tune", help="tune the baseline's gains on rigid ground (DE, control/tune.py)")
     _de_arguments(t, maxiter=12, popsize=6, seed=0, workers=1, per="gain")
     t.add_argument("--steps", type=int, default=20, help="footsteps per start (default 20)")
     t.add_argument("--starts", type=int, default=6, help="perturbed starts besides the nominal one (default 6)")
+    t.add_argument("--graded", action="store_true",
+                   help="smooth factors in the robustness score (exp(-3 d), never 0; control/tune.py)")
     t.add_argument("--out", metavar="JSON", required=True, help="write the tuned gains and the record here")
     t.set_defaults(_run=_tune)
 
@@ -49,16 +53,39 @@ def _optimize(args: argparse.Namespace) -> int:
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
     settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range)
+    weights = _cost_weights(args.weight)
     start = previous = None
     if args.resume:
         start = load_gait(args.gait)
         previous = start.meta.get("optimisation", {})
-    plan, record = optimize_gait(args.gait, settings=settings, workers=args.workers, start=start, previous=previous)
+    plan, record = optimize_gait(args.gait, settings=settings, weights=weights, workers=args.workers, start=start,
+                                 previous=previous)
     if args.out:
         save_gait(plan, record, args.out)
     print(json.dumps({k: record[k] for k in ("J_initial", "J_start", "J_optimised", "evaluations", "wall_time_s")
                       if k in record}, indent=2))
     return 0
+
+
+def _cost_weights(pairs: list[str]):
+    """CostWeights with ``key=value`` overrides; unknown keys and bad values name the choices."""
+    from dataclasses import fields
+
+    from bridgewalk_env.gait.inverse_dynamics import CostWeights
+
+    kinds = {f.name: f.type for f in fields(CostWeights)}
+    over = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or key not in kinds:
+            raise ValueError(f"--weight must be KEY=VALUE with KEY one of {', '.join(kinds)}, got {pair!r}")
+        try:
+            over[key] = int(value) if kinds[key] in (int, "int") else float(value)
+        except ValueError:
+            raise ValueError(f"--weight {key} must be a number, got {value!r}") from None
+        if over[key] < 0:
+            raise ValueError(f"--weight {key} must be >= 0, got {value}")
+    return CostWeights(**over)
 
 
 def _tune(args: argparse.Namespace) -> int:
@@ -78,7 +105,7 @@ def _tune(args: argparse.Namespace) -> int:
     shipped = load_baseline_gains(args.gait)
     seeds = (None, *range(args.starts))
     x0 = vector_from_gains(shipped)
-    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps)
+    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps, args.graded)
     t0 = time.perf_counter()
 
     def progress(intermediate_result):
@@ -87,10 +114,10 @@ def _tune(args: argparse.Namespace) -> int:
 
     gains, score, info = tune_baseline(args.gait, shipped, x0=x0, seeds=seeds, n_steps=args.steps,
                                        maxiter=args.maxiter, popsize=args.popsize, seed=args.seed,
-                                       workers=args.workers, callback=progress)
+                                       workers=args.workers, callback=progress, graded=args.graded)
     record = {"gait": args.gait, "robustness_before": before, "robustness": score,
               "gains": dict(zip(GAIN_NAMES, info["x"])), "gains_full": asdict(gains),
-              "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts")},
+              "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts", "graded")},
               "nfev": info["nfev"], "wall_time_s": time.perf_counter() - t0}
     write_json(args.out, record)
     print(json.dumps({k: record[k] for k in ("robustness_before", "robustness", "gains", "wall_time_s")}, indent=2))

@@ -54,14 +54,23 @@ SUPPORT_FULL = 0.25
 SETTLE_TIME = 0.5
 
 
-def robustness(sim, seeds, n_steps: int) -> float:
+def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
     """Score in [0, 1]: mean fraction of ``n_steps`` walked over starts (None = nominal),
     times a factor for the footstep length (1 at the plan's, 0 at ±30 % off), one for the
     speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off), one for soft landings (1 while
     the vertical ground force stays below ``SOFT_LANDING`` body weights, 0 at
     ``SOFT_LANDING_SPAN`` above it: walking heel strikes peak at ≈ 1.2-1.5) and one for
     support (1 while it stays above ``SUPPORT_FULL``, 0 when no foot is loaded); forces
-    after the first ``SETTLE_TIME``."""
+    after the first ``SETTLE_TIME``.
+
+    Each factor is 1 − d for its deficit d (0 at the ideal, 1 at the span), clipped at 0.
+    With ``graded`` it is exp(−3 d) instead: never 0, so a walker that misses one
+    criterion still ranks above one that falls, and the search has a slope to climb
+    from gains that walk a new plan badly (with the clipped factors every candidate
+    scored 0 for a re-optimised legs-together plan and the search went nowhere; graded,
+    it climbed 0 → 0.23 in three rounds: docs/gait.md).
+    """
+    factor = (lambda d: float(np.exp(-3.0 * d))) if graded else (lambda d: max(0.0, 1.0 - d))
     scores = []
     for seed in seeds:
         sim.reset(seed=seed, perturb=seed is not None)
@@ -69,22 +78,22 @@ def robustness(sim, seeds, n_steps: int) -> float:
         frac = min(out["steps_completed"], n_steps) / n_steps
         if out["step_length_mean"] is not None:
             err = abs(out["step_length_mean"] - sim.plan.step_length) / sim.plan.step_length
-            frac *= max(0.0, 1.0 - err / 0.3)
+            frac *= factor(err / 0.3)
         plan_speed = sim.plan.step_length / sim.plan.step_time
-        frac *= max(0.0, 1.0 - abs(out["speed"] - plan_speed) / plan_speed / SPEED_SPAN)
+        frac *= factor(abs(out["speed"] - plan_speed) / plan_speed / SPEED_SPAN)
         grf = out["trajectory"]["grf"]
         settle = int(round(SETTLE_TIME / sim.ctrl_dt))
         if len(grf) > settle:
             vertical = grf[settle:, :, 1].sum(axis=1) / sim.body.weight
-            frac *= max(0.0, 1.0 - max(0.0, float(vertical.max()) - SOFT_LANDING) / SOFT_LANDING_SPAN)
-            frac *= min(1.0, max(0.0, float(vertical.min())) / SUPPORT_FULL)
+            frac *= factor(max(0.0, float(vertical.max()) - SOFT_LANDING) / SOFT_LANDING_SPAN)
+            frac *= factor(1.0 - min(1.0, max(0.0, float(vertical.min())) / SUPPORT_FULL))
         scores.append(frac)
     return float(np.mean(scores))
 
 
 class _Objective:
-    def __init__(self, gait: str, template: BaselineGains, seeds, n_steps: int):
-        self.gait, self.template, self.seeds, self.n_steps = gait, template, seeds, n_steps
+    def __init__(self, gait: str, template: BaselineGains, seeds, n_steps: int, graded: bool = False):
+        self.gait, self.template, self.seeds, self.n_steps, self.graded = gait, template, seeds, n_steps, graded
         self._sim = None
 
     def __call__(self, x) -> float:
@@ -96,14 +105,15 @@ class _Objective:
         sim = self._sim
         sim.gains = gains
         sim.gain_array = gains.kernel_array(sim.speed)
-        return -robustness(sim, self.seeds, self.n_steps)
+        return -robustness(sim, self.seeds, self.n_steps, self.graded)
 
 
 def tune_baseline(gait: str, template: BaselineGains, x0=None, seeds=(None, 0, 1, 2, 3, 4, 5), n_steps: int = 20,
                   maxiter: int = 15, popsize: int = 6, seed: int = 0, workers: int | Callable = 1,
-                  callback=None) -> tuple[BaselineGains, float, dict]:
-    """Differential evolution over ``GAIN_NAMES``; returns (gains, robustness, scipy result info)."""
-    objective = _Objective(gait, template, tuple(seeds), n_steps)
+                  callback=None, graded: bool = False) -> tuple[BaselineGains, float, dict]:
+    """Differential evolution over ``GAIN_NAMES`` maximising :func:`robustness` (``graded``
+    as there); returns (gains, robustness, scipy result info)."""
+    objective = _Objective(gait, template, tuple(seeds), n_steps, graded)
     res = differential_evolution(objective, GAIN_BOUNDS, maxiter=maxiter, popsize=popsize, seed=seed, x0=x0,
                                  polish=False, init="latinhypercube", workers=workers,
                                  updating="deferred" if workers != 1 else "immediate", callback=callback, tol=1e-3)

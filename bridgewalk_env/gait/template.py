@@ -4,7 +4,8 @@ Hand-picked joint angles rarely put both feet on the ground together in double s
 so the initial guess of the optimisation is built the way a gait lab reconstructs one:
 from where the feet are, leg inverse kinematics gives the joint angles.
 
-- The torso stays upright (φ2 = 0) and the hip moves forward at the walking speed a/T.
+- The torso stays upright (φ2 = 0) and the hip moves forward at the walking speed a/T
+  (on average: ``speed_swing`` varies it once per footstep).
 - A foot in stance rolls over its heel after heel strike (heel rocker), lies flat, then
   rolls over its toe before toe-off (forefoot rocker), with the foot pitch angles of
   normal walking (≈ +10° at heel strike, ≈ −20° at toe-off; Perry, Winter).
@@ -58,6 +59,14 @@ class GaitTemplate:
         The smoothed hip-height curve's variation about its mean is scaled by this before
         it is lowered to reach (1: as smoothed; > 1 a larger vertical bob, straighter
         mid-stance knees).
+    speed_swing : float
+        Relative amplitude of the hip's forward-speed variation, once per footstep,
+        slowest at ``slow_phase`` (0: constant speed a/T). A body vaulting over a stance
+        leg slows as it rises and speeds up as it falls (inverted pendulum): over the
+        long single support of a slow gait a constant speed is far from what gravity
+        gives (at 0.61 m/s a 2-cm rise takes 0.39 of the 0.37 m²/s² of v²).
+    slow_phase : float
+        Stride phase in [0, 1) at which the hip is slowest.
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -71,6 +80,8 @@ class GaitTemplate:
     lift_peak: float = 0.5
     smooth_descent: bool = False
     bob_scale: float = 1.0
+    speed_swing: float = 0.0
+    slow_phase: float = 0.0
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -91,7 +102,8 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     deg = np.radians
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
-                       cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale)
+                       cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
+                       cfg.speed_swing, cfg.slow_phase)
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -117,6 +129,8 @@ class _TemplateConfig:
     lift_peak: float = 0.5
     smooth_descent: bool = False
     bob_scale: float = 1.0
+    speed_swing: float = 0.0
+    slow_phase: float = 0.0
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -135,6 +149,8 @@ class _TemplateConfig:
         check_range("lift", self.lift, 0.0, 0.3)
         check_range("stance_knee_deg", self.stance_knee_deg, 0.0, 60.0)
         check_range("bob_scale", self.bob_scale, 0.0, 5.0)
+        check_range("speed_swing", self.speed_swing, 0.0, 0.9)
+        check_range("slow_phase", self.slow_phase, 0.0, 1.0, high_open=True)
         check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
             raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
@@ -222,14 +238,13 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_l
     l1, l2 = cfg.length("thigh"), cfg.length("shank")
     tau = np.arange(n) / n
     a = step_length
-    speed = a / step_time
     feet = [_foot_path(tpl, tau, body, a), _foot_path(tpl, tau + 0.5, body, a)]
     # the left foot's footholds are half a stride later: shift them back by the advance
     # per half stride (one step length) so both legs share one ground frame
     feet[1][0][:, 0] -= a
     in_stance = [np.array([not any(s0 < t < s1 for (s0, s1, _) in tpl.swings) for t in np.mod(tau + sh, 1)])
                  for sh in (0.0, 0.5)]
-    x_hip = speed * 2 * step_time * tau + _hip_offset(tpl, a)
+    x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
     y_hip = np.full(n, np.inf)
     for (ankle, _), st in zip(feet, in_stance):
@@ -249,6 +264,17 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_l
     th, sh = _leg_ik(hip, ankle, l1, l2)
     psi = np.column_stack([th, sh - th, pitch - sh])
     return tau, psi, hip
+
+
+def _hip_x(tpl: GaitTemplate, tau: np.ndarray, a: float) -> np.ndarray:
+    """Hip x over the stride phases tau (m, right leg's frame): mean speed a/T, its
+    variation ``speed_swing`` once per footstep, slowest at ``slow_phase``.
+
+    ẋ = (a/T)(1 − s cos(4π(τ − τ_slow))), so x = 2a τ − (s a / 2π) sin(4π(τ − τ_slow)) + x0;
+    the offset keeps x at τ = 0 where :func:`_hip_offset` puts it.
+    """
+    wave = lambda t: np.sin(4 * np.pi * (t - tpl.slow_phase))  # noqa: E731
+    return 2 * a * tau - tpl.speed_swing * a / (2 * np.pi) * (wave(tau) - wave(0.0)) + _hip_offset(tpl, a)
 
 
 def _hip_offset(tpl: GaitTemplate, a: float) -> float:
@@ -302,7 +328,8 @@ def template_plan(name: str, body: HumanBody, path=None):
     phases = np.arange(st["n_points"]) / st["n_points"]
     com_above_hip = body.config.segments.torso.com_fraction * body.config.length("torso")
     dy = (hip[1, 1] - hip[-1, 1]) / (2 * stride / n_fine)  # periodic central difference
-    torso = np.array([hip[0, 1] + com_above_hip, 0.0, st["step_length"] / st["step_time"], dy, 0.0])
+    dx = st["step_length"] / st["step_time"] * (1.0 - tpl.speed_swing * np.cos(4 * np.pi * tpl.slow_phase))  # _hip_x at 0
+    torso = np.array([hip[0, 1] + com_above_hip, 0.0, dx, dy, 0.0])
     touchdowns = tuple(float(s1 % 1.0) for (_, s1, _) in tpl.swings)
     return GaitPlan(name, st["step_time"], phases, points, torso, st["step_length"], touchdowns,
                     {"template": tpl, "x_hip0": float(hip[0, 0])})

@@ -289,3 +289,37 @@ def test_a_landing_right_after_the_start_is_taken_from_the_second_stride(body, m
     assert len(landings) == 1 and landings[0] == pytest.approx(touch[0] / plan.period, abs=2e-3)
     monkeypatch.setattr(ID, "simulate_plan", real)
     assert ID.plan_landings(plan, body) == plan.touchdowns  # the first stride's, not repeated
+
+
+def test_template_hip_speed_swing(body, tmp_path):
+    """``speed_swing`` s varies the hip's forward speed as (a/T)(1 − s cos(4π(τ − τ_slow))):
+    mean a/T (the hip still advances a per footstep), slowest at ``slow_phase``; s = 0
+    keeps the constant speed, and the plan's initial torso speed is the template's."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import load_template, template_angles, template_plan
+
+    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    for s, slow in ((0.0, 0.0), (0.3, 0.1)):
+        p = tmp_path / f"s{s}.yaml"
+        p.write_text(yaml.safe_dump({**raw, "speed_swing": s, "slow_phase": slow}))
+        tpl, st = load_template("legs-together", p)
+        n = 720
+        tau, _, hip = template_angles(tpl, body, st["step_time"], st["step_length"], n)
+        stride, a = 2 * st["step_time"], st["step_length"]
+        v = np.diff(np.r_[hip[:, 0], hip[0, 0] + 2 * a]) / (stride / n)  # forward differences
+        mean = a / st["step_time"]
+        assert v.mean() == pytest.approx(mean, rel=1e-9)
+        assert v.min() == pytest.approx(mean * (1 - s), rel=1e-3)
+        assert v.max() == pytest.approx(mean * (1 + s), rel=1e-3)
+        if s:
+            slowest = tau[np.argmin(v)] + 0.5 / n
+            assert abs((slowest - slow + 0.25) % 0.5 - 0.25) < 2.0 / n  # once per footstep
+        plan = template_plan("legs-together", body, p)
+        assert plan.torso[2] == pytest.approx(mean * (1 - s * np.cos(4 * np.pi * slow)), rel=1e-3)
+    bad = tmp_path / "bad.yaml"
+    for key, value in (("speed_swing", 1.0), ("slow_phase", 1.0)):
+        bad.write_text(yaml.safe_dump({**raw, key: value}))
+        with pytest.raises(ValueError, match=key):
+            load_template("legs-together", bad)
