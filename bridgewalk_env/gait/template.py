@@ -64,7 +64,8 @@ class GaitTemplate:
         slowest at ``slow_phase`` (0: constant speed a/T). A body vaulting over a stance
         leg slows as it rises and speeds up as it falls (inverted pendulum): over the
         long single support of a slow gait a constant speed is far from what gravity
-        gives (at 0.61 m/s a 2-cm rise takes 0.39 of the 0.37 m²/s² of v²).
+        gives (a 2-cm rise needs 2 g h = 0.39 m²/s², more than the v² = 0.37 m²/s² of
+        0.61 m/s).
     slow_phase : float
         Stride phase in [0, 1) at which the hip is slowest.
     """
