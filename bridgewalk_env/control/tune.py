@@ -67,7 +67,8 @@ def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
     With ``graded`` it is exp(−3 d) instead: never 0, so a walker that misses one
     criterion still ranks above one that falls, and the search has a slope to climb
     from gains that walk a new plan badly (with the clipped factors every candidate
-    scored 0 for the legs-together plan of 2026-12 and the search stopped at once).
+    scored 0 for a re-optimised legs-together plan and the search went nowhere; graded,
+    it climbed 0 → 0.23 in three rounds: docs/gait.md).
     """
     factor = (lambda d: float(np.exp(-3.0 * d))) if graded else (lambda d: max(0.0, 1.0 - d))
     scores = []

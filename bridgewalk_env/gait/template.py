@@ -63,7 +63,8 @@ class GaitTemplate:
         slowest at ``slow_phase`` (0: constant speed a/T). A body vaulting over a stance
         leg slows as it rises and speeds up as it falls (inverted pendulum): over the
         long single support of a slow gait a constant speed is far from what gravity
-        gives (at 0.61 m/s a 2-cm rise takes 0.39 of the 0.37 m²/s² of v²).
+        gives (a 2-cm rise needs 2 g h = 0.39 m²/s², more than the v² = 0.37 m²/s² of
+        0.61 m/s).
     slow_phase : float
         Stride phase in [0, 1) at which the hip is slowest.
     """
@@ -342,7 +343,8 @@ def template_plan(name: str, body: HumanBody, path=None):
     points = fit_supporting_points(tau, psi, st["n_points"], stride)
     phases = np.arange(st["n_points"]) / st["n_points"]
     com_above_hip = body.config.segments.torso.com_fraction * body.config.length("torso")
-    dx, dy = (hip[1] - hip[-1] + [2 * st["step_length"], 0.0]) / (2 * stride / n_fine)  # periodic central difference
+    dy = (hip[1, 1] - hip[-1, 1]) / (2 * stride / n_fine)  # periodic central difference
+    dx = st["step_length"] / st["step_time"] * (1.0 - tpl.speed_swing * np.cos(4 * np.pi * tpl.slow_phase))  # _hip_x at 0
     torso = np.array([hip[0, 1] + com_above_hip, 0.0, dx, dy, 0.0])
     touchdowns = tuple(float(s1 % 1.0) for (_, s1, _) in tpl.swings)
     return GaitPlan(name, st["step_time"], phases, points, torso, st["step_length"], touchdowns,
