@@ -227,8 +227,9 @@ def _leg_ik(hip, ankle, l1, l2):
     return alpha + beta, alpha - gamma
 
 
-def template_angles(tpl: GaitTemplate, body: HumanBody, step_time: float, step_length: float, n: int = 400):
-    """Joint angles of the template over one stride.
+def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: int = 400):
+    """Joint angles of the template over one stride (in stride phase: the step time only
+    scales the clock, so it is not needed here).
 
     Returns
     -------
@@ -271,11 +272,17 @@ def _hip_x(tpl: GaitTemplate, tau: np.ndarray, a: float) -> np.ndarray:
     """Hip x over the stride phases tau (m, right leg's frame): mean speed a/T, its
     variation ``speed_swing`` once per footstep, slowest at ``slow_phase``.
 
-    ẋ = (a/T)(1 − s cos(4π(τ − τ_slow))), so x = 2a τ − (s a / 2π) sin(4π(τ − τ_slow)) + x0;
-    the offset keeps x at τ = 0 where :func:`_hip_offset` puts it.
+    The integral of :func:`_hip_speed` over the stride phase (dt = 2T dτ):
+    x = 2a τ − (s a / 2π) sin(4π(τ − τ_slow)) + x0; the offset keeps x at τ = 0 where
+    :func:`_hip_offset` puts it.
     """
     wave = lambda t: np.sin(4 * np.pi * (t - tpl.slow_phase))  # noqa: E731
     return 2 * a * tau - tpl.speed_swing * a / (2 * np.pi) * (wave(tau) - wave(0.0)) + _hip_offset(tpl, a)
+
+
+def _hip_speed(tpl: GaitTemplate, tau, a: float, step_time: float):
+    """Hip forward speed at stride phases tau, m/s: ẋ = (a/T)(1 − s cos(4π(τ − τ_slow)))."""
+    return a / step_time * (1.0 - tpl.speed_swing * np.cos(4 * np.pi * (np.asarray(tau) - tpl.slow_phase)))
 
 
 def _hip_offset(tpl: GaitTemplate, a: float) -> float:
@@ -323,13 +330,13 @@ def template_plan(name: str, body: HumanBody, path=None):
 
     tpl, st = load_template(name, path)
     n_fine = 40 * st["n_points"]
-    tau, psi, hip = template_angles(tpl, body, st["step_time"], st["step_length"], n_fine)
+    tau, psi, hip = template_angles(tpl, body, st["step_length"], n_fine)
     stride = 2 * st["step_time"]
     points = fit_supporting_points(tau, psi, st["n_points"], stride)
     phases = np.arange(st["n_points"]) / st["n_points"]
     com_above_hip = body.config.segments.torso.com_fraction * body.config.length("torso")
     dy = (hip[1, 1] - hip[-1, 1]) / (2 * stride / n_fine)  # periodic central difference
-    dx = st["step_length"] / st["step_time"] * (1.0 - tpl.speed_swing * np.cos(4 * np.pi * tpl.slow_phase))  # _hip_x at 0
+    dx = float(_hip_speed(tpl, 0.0, st["step_length"], st["step_time"]))
     torso = np.array([hip[0, 1] + com_above_hip, 0.0, dx, dy, 0.0])
     touchdowns = tuple(float(s1 % 1.0) for (_, s1, _) in tpl.swings)
     return GaitPlan(name, st["step_time"], phases, points, torso, st["step_length"], touchdowns,

@@ -52,7 +52,7 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
     from bridgewalk_env.gait.template import load_template, template_angles
 
     tpl, st = load_template(plan.name)
-    tau, _, hip = template_angles(tpl, body, st["step_time"], st["step_length"], 120)
+    tau, _, hip = template_angles(tpl, body, st["step_length"], 120)
     psi = plan.evaluate(tau * plan.period)[0]
     lowest = []
     for k in range(len(tau)):
@@ -216,7 +216,7 @@ def test_normal_template_flexes_the_knee_in_loading_response(body):
     from bridgewalk_env.gait.template import load_template, template_angles
 
     tpl, st = load_template("normal")
-    tau, psi, _ = template_angles(tpl, body, st["step_time"], st["step_length"], 400)
+    tau, psi, _ = template_angles(tpl, body, st["step_length"], 400)
     hip, knee, _ = np.degrees(psi).T
     assert -6 <= knee[0] <= 0  # heel strike at tau = 0
     lr = knee[tau < 0.2].min()
@@ -306,7 +306,7 @@ def test_template_hip_speed_swing(body, tmp_path):
         p.write_text(yaml.safe_dump({**raw, "speed_swing": s, "slow_phase": slow}))
         tpl, st = load_template("legs-together", p)
         n = 720
-        tau, _, hip = template_angles(tpl, body, st["step_time"], st["step_length"], n)
+        tau, _, hip = template_angles(tpl, body, st["step_length"], n)
         stride, a = 2 * st["step_time"], st["step_length"]
         v = np.diff(np.r_[hip[:, 0], hip[0, 0] + 2 * a]) / (stride / n)  # forward differences
         mean = a / st["step_time"]
