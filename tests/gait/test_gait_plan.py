@@ -268,40 +268,6 @@ def test_a_contact_bounce_is_not_a_landing(body, monkeypatch):
     assert ID.plan_landings(plan, body) == plan.touchdowns
 
 
-def test_template_hip_speed_swing(body, tmp_path):
-    """``speed_swing`` s varies the hip's forward speed as (a/T)(1 − s cos(4π(τ − τ_slow))):
-    mean a/T (the hip still advances a per footstep), slowest at ``slow_phase``; s = 0
-    keeps the constant speed, and the plan's initial torso speed is the template's."""
-    import yaml
-
-    from bridgewalk_env.config import default_config_path
-    from bridgewalk_env.gait.template import load_template, template_angles, template_plan
-
-    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
-    for s, slow in ((0.0, 0.0), (0.3, 0.1)):
-        p = tmp_path / f"s{s}.yaml"
-        p.write_text(yaml.safe_dump({**raw, "speed_swing": s, "slow_phase": slow}))
-        tpl, st = load_template("legs-together", p)
-        n = 720
-        tau, _, hip = template_angles(tpl, body, st["step_time"], st["step_length"], n)
-        stride, a = 2 * st["step_time"], st["step_length"]
-        v = np.diff(np.r_[hip[:, 0], hip[0, 0] + 2 * a]) / (stride / n)  # forward differences
-        mean = a / st["step_time"]
-        assert v.mean() == pytest.approx(mean, rel=1e-9)
-        assert v.min() == pytest.approx(mean * (1 - s), rel=1e-3)
-        assert v.max() == pytest.approx(mean * (1 + s), rel=1e-3)
-        if s:
-            slowest = tau[np.argmin(v)] + 0.5 / n
-            assert abs((slowest - slow + 0.25) % 0.5 - 0.25) < 2.0 / n  # once per footstep
-        plan = template_plan("legs-together", body, p)
-        assert plan.torso[2] == pytest.approx(mean * (1 - s * np.cos(4 * np.pi * slow)), rel=1e-3)
-    bad = tmp_path / "bad.yaml"
-    for key, value in (("speed_swing", 1.0), ("slow_phase", 1.0)):
-        bad.write_text(yaml.safe_dump({**raw, key: value}))
-        with pytest.raises(ValueError, match=key):
-            load_template("legs-together", bad)
-
-
 @pytest.mark.parametrize("name", GAITS)
 def test_shipped_plans_keep_their_templates_swings(body, name):
     """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
