@@ -213,6 +213,33 @@ def test_template_swing_options(body, tmp_path):
             load_template("normal", bad)
 
 
+def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
+    """``hip_lead`` puts the hip that many step lengths ahead of the right foothold at
+    phase 0 and shifts the whole hip path by it; unset, the gait's default (legs-together:
+    over the feet); outside [-1, 1] it is refused, naming it."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import load_template, template_angles
+
+    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    raw.pop("hip_lead", None)
+    hips = {}
+    for lead in (None, 0.0, 0.1):
+        p = tmp_path / f"lead_{lead}.yaml"
+        p.write_text(yaml.safe_dump({**raw, **({} if lead is None else {"hip_lead": lead})}))
+        tpl, st = load_template("legs-together", p)
+        hips[lead] = template_angles(tpl, body, st["step_length"], 100)[2]
+    a = st["step_length"]
+    np.testing.assert_allclose(hips[None], hips[0.0])
+    assert hips[0.1][0, 0] == pytest.approx(0.1 * a)
+    np.testing.assert_allclose(hips[0.1][:, 0] - hips[0.0][:, 0], 0.1 * a, atol=1e-12)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**raw, "hip_lead": 1.5}))
+    with pytest.raises(ValueError, match="hip_lead"):
+        load_template("legs-together", bad)
+
+
 def test_normal_template_flexes_the_knee_in_loading_response(body):
     """The normal template: knee ≈ 0-5° flexed at heel strike, 15-20° in loading response,
     straighter again in mid-stance; hip flexion at most ≈ 30-35° (DATA.md)."""
