@@ -10,18 +10,22 @@ n_points: 20             # supporting points per joint per stride (eq. 11)
 swings:                  # right leg: leads in the first footstep, joins in the second
   - [0.04, 0.22, 1.0]
   - [0.82, 1.00, 1.0]
-heel_pitch_deg: 5.0
+heel_pitch_deg: 2.0
 toe_pitch_deg: -55.0     # the trailing heel lifts while the leading foot lands
 heel_rocker: 0.03
 toe_rocker: 0.20
-lift: 0.04               # m
+lift: 0.05               # m
+lift_peak: 0.4           # the ankle is highest early in the swing (clears the stance foot)
 stance_knee_deg: 0.0
+# the hip is 0.11 a ahead of the feet when they are together (the body vaults past the
+# stance foot while the other is brought beside it): the trailing hip extends ~10 deg at
+# the lead landing (hip over the feet: it never extended, the stance knee crouched 25-35)
+hip_lead: 0.11
 # hip height: one bob per footstep (2 harmonics per stride, as in the normal gait), highest
-# with the feet together, scaled 1.5x (≈ 5 cm peak to peak)
+# over the stance foot, scaled 2x (≈ 6 cm peak to peak: straight stance knee, ~14 deg)
 hip_harmonics: 2
-bob_scale: 1.5
-# hip forward speed 0.61 m/s ± 15 %, slowest with the feet together (top of the vault):
-# under inverse dynamics the constant-speed template fell within a stride (J 835), this
-# one walks (J 86; with the earlier heel rise and straight stance knee below, 36.7)
-speed_swing: 0.15
-slow_phase: 0.0
+bob_scale: 2.0
+# hip forward speed 0.61 m/s ± 20 %, slowest just before the feet come together (top of
+# the vault): under inverse dynamics the constant-speed template fell within a stride
+speed_swing: 0.2
+slow_phase: 0.94
