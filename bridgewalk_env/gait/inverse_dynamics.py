@@ -176,6 +176,12 @@ class CostWeights:
     how far the right leg's joint extremes lie outside the bands of walking
     (``NORMATIVE_DEG``: each joint's smallest and largest angle over the judged
     footsteps; summed over joints; the range of motion of ``joint_limit`` is wider).
+    ``torso_range`` (rad⁻¹) on the torso pitch range, squared (eq. 12 has it linear with
+    weight 1: a plan that rocks the torso ±4° walks under inverse dynamics, but the
+    baseline holds the torso upright, which swings the legs 4° off the plan and trips the
+    swing foot). ``clearance`` (m⁻¹) on how far a swinging foot's lowest point dips
+    below ``CLEARANCE_MIN`` over the middle of its swing (summed over the swings; a foot
+    skimming the ground at 1 cm lands early at the first error). Both 0 by default.
     """
 
     c: float = 10.0
@@ -189,6 +195,8 @@ class CostWeights:
     support: float = 3.0
     swings: float = 3.0
     normative: float = 20.0
+    torso_range: float = 0.0
+    clearance: float = 0.0
     footsteps: int = 2
 
     def __post_init__(self) -> None:
@@ -231,6 +239,31 @@ def _swing_count_error(name: str, grf: np.ndarray, weight: float, footsteps: int
 #: and plantarflexes 15-25° after toe-off; each band a few degrees inside the normative
 #: ranges that tests/gait checks
 NORMATIVE_DEG = (((-20.0, -5.0), (18.0, 35.0)), ((-75.0, -55.0), (-30.0, 0.0)), ((-30.0, -8.0), (5.0, 20.0)))
+
+#: lowest height of a swinging foot's contact points over the middle of the swing
+#: (``CLEARANCE_WINDOW`` of its duration) below which ``clearance`` counts, m (human
+#: minimum toe clearance in swing ≈ 1-2 cm; Winter)
+CLEARANCE_MIN = 0.02
+CLEARANCE_WINDOW = (0.2, 0.8)
+
+
+def _clearance_deficit(pos: np.ndarray, grf: np.ndarray, weight: float, dt: float) -> float:
+    """Sum over the swings (unloaded at least ``MIN_SWING_TIME``, begun and ended inside the
+    record) of max(0, CLEARANCE_MIN − lowest contact point of the foot over the middle of
+    the swing), m. ``pos`` (n, 4, 2) contact point positions, ``grf`` (n − 1, 4, 2)."""
+    from ..sim.walk import LOAD_FRACTION, MIN_SWING_TIME
+
+    total = 0.0
+    for foot in (slice(0, 2), slice(2, 4)):
+        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+        edges = np.flatnonzero(np.diff(loaded.astype(np.int8)))  # k: loaded changes after k
+        for a, b in zip(edges[:-1], edges[1:]):
+            if loaded[a] and not loaded[a + 1] and (b - a) * dt >= MIN_SWING_TIME:  # a swing a+1..b
+                lo, hi = (int(a + 1 + f * (b - a)) for f in CLEARANCE_WINDOW)
+                lowest = float(pos[lo:hi + 1, foot, 1].min())
+                total += max(0.0, CLEARANCE_MIN - lowest)
+    return total
+
 
 #: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
 SUPPORT_MIN = 0.3
@@ -292,6 +325,8 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     extremes = np.stack([q[:, 3:6].min(axis=0), q[:, 3:6].max(axis=0)], axis=1)  # (joint, min/max)
     outside = np.maximum(0.0, np.maximum(bands[..., 0] - extremes, extremes - bands[..., 1])).sum()
     terms["normative"] = (weights.normative * float(outside)) ** 2
+    terms["torso_range"] = (weights.torso_range * float(np.ptp(q[:, 2]))) ** 2
+    terms["clearance"] = (weights.clearance * _clearance_deficit(pos, sim["grf"], body.weight, dt)) ** 2
     u_rms = np.sqrt(np.mean(sim["u"] ** 2))
     terms["torque"] = weights.torque * u_rms / (body.weight * body.config.leg_length)
     total = float(sum(terms.values()))

@@ -64,9 +64,7 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
     assert max(np.abs(lowest)) < 0.02  # m
 
 
-@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
-    strict=True, reason="open (issue 4): the legs-together plan flexes the hip to 47 deg, above the "
-    "normative 30-35 deg peak; its template has not been revised like the normal one"))])
+@pytest.mark.parametrize("name", GAITS)
 def test_normative_joint_ranges(body, name):
     """Joint angles of the shipped plans lie in the normative ranges of slow walking (DATA.md)."""
     plan = load_gait(name)
@@ -369,3 +367,41 @@ def test_template_hip_speed_swing(body, tmp_path):
         bad.write_text(yaml.safe_dump({**raw, key: value}))
         with pytest.raises(ValueError, match=key):
             load_template("legs-together", bad)
+
+
+def test_clearance_deficit_counts_swings_that_skim_the_ground():
+    """A swing (unloaded >= MIN_SWING_TIME, inside the record) whose lowest foot point over
+    the middle of the swing is 1 cm up counts CLEARANCE_MIN - 1 cm; a 2-cm-high dip outside
+    that window, a short unloading and a swing cut by the record's end do not count."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+    from bridgewalk_env.sim.walk import MIN_SWING_TIME
+
+    dt, n, weight = 1e-3, 1000, 700.0
+    grf = np.zeros((n - 1, 4, 2))
+    grf[:, 2:, 1] = weight  # left foot always down
+    grf[:, :2, 1] = 0.5 * weight
+    pos = np.zeros((n, 4, 2))
+    s0, s1 = 100, 400  # right swing: unloaded 100..399 (0.3 s)
+    grf[s0:s1, :2, 1] = 0.0
+    pos[s0:s1, :2, 1] = 0.05
+    pos[s0 + 150:s0 + 160, 1, 1] = 0.01  # toe dips to 1 cm mid-swing
+    pos[s0 + 5:s0 + 15, 0, 1] = 0.0  # heel at the ground just after lift-off: outside the window
+    short = 600
+    grf[short:short + int(0.5 * MIN_SWING_TIME / dt), :2, 1] = 0.0  # a 50-ms unloading
+    grf[900:, :2, 1] = 0.0  # a swing the record cuts off
+    pos[900:, :2, 1] = 0.0
+    assert ID._clearance_deficit(pos, grf, weight, dt) == pytest.approx(ID.CLEARANCE_MIN - 0.01)
+    pos[s0 + 150:s0 + 160, 1, 1] = 0.05
+    assert ID._clearance_deficit(pos, grf, weight, dt) == 0.0
+
+
+def test_new_cost_terms_default_off_and_add_their_squares(body):
+    """``torso_range`` and ``clearance`` are 0 by default (the shipped plans' J are unchanged);
+    set, J grows by exactly their squared terms (the torso's pitch range from the plan's
+    simulation, computed here)."""
+    plan = load_gait("normal")
+    j0, t0 = footstep_cost(plan, body, details=True)
+    assert t0["torso_range"] == 0.0 and t0["clearance"] == 0.0
+    j1, t1 = footstep_cost(plan, body, CostWeights(torso_range=10.0), details=True)
+    phi = simulate_plan(plan, body, 2.0)["q"][:, 2]
+    assert j1 - j0 == pytest.approx((10.0 * np.ptp(phi)) ** 2, rel=1e-9)
