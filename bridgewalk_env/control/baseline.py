@@ -59,6 +59,7 @@ class BalanceGains:
     torso_kp: float
     torso_kd: float
     swing_velocity_gain: float
+    plan_torso: bool = False
 
     def __post_init__(self) -> None:
         check_nonnegative("torso_kp", self.torso_kp)
@@ -85,7 +86,8 @@ class BaselineGains:
         g[0] = self.kp.per_joint()
         g[1] = self.kd.per_joint()
         g[2] = self.torque_limit.per_joint()
-        g[3, :4] = [self.balance.torso_kp, self.balance.torso_kd, self.balance.swing_velocity_gain, speed]
+        g[3, :5] = [self.balance.torso_kp, self.balance.torso_kd, self.balance.swing_velocity_gain, speed,
+                    1.0 if self.balance.plan_torso else 0.0]
         return g
 
 

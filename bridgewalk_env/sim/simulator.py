@@ -33,15 +33,19 @@ PERTURB_TORSO_SPEED = 0.05
 
 
 def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float) -> np.ndarray:
-    """The right leg's inverse-dynamics torque over one stride, (n, 3), from one footstep.
+    """The right leg's inverse-dynamics torque over one stride from one footstep, and the
+    torso's pitch and rate there: (n, 5).
 
     In the first footstep the right leg leads; in the second it does what the left leg
-    did in the first, so the stride table is [u_right(step 1); u_left(step 1)].
+    did in the first, so the stride table is [u_right(step 1); u_left(step 1)]; the torso
+    does the same in both footsteps (columns 3, 4: [φ2, φ̇2](step 1) twice).
     """
     sim = simulate_plan(plan, body, 1.0, dt)
     if sim["status"] != 0:
         raise FloatingPointError(f"inverse dynamics of gait {plan.name!r} failed (status {sim['status']})")
-    return np.ascontiguousarray(np.vstack([sim["u"][:, :3], sim["u"][:, 3:]]))
+    n = len(sim["u"])
+    torso = np.column_stack([sim["q"][:n, 2], sim["qd"][:n, 2]])
+    return np.ascontiguousarray(np.vstack([np.hstack([sim["u"][:, :3], torso]), np.hstack([sim["u"][:, 3:], torso])]))
 
 
 @dataclass

@@ -31,7 +31,8 @@ CTRL_STATE_SIZE = 2 + 2 * N_CONTACT
 
 #: rows of the ``gains`` array: Kp, Kd, u_max per joint; then the balance gains in
 #: row 3: torso pitch Kp (N m/rad) and Kd (N m s/rad), swing-hip COM-velocity gain
-#: (rad per m/s), the planned forward speed (m/s)
+#: (rad per m/s), the planned forward speed (m/s), and 1 to hold the torso at the plan's
+#: pitch instead of upright (``BalanceGains.plan_torso``)
 GAIN_ROWS = ("kp", "kd", "u_max", "balance")
 
 
@@ -43,8 +44,9 @@ def uff_eval(t, uff, step_time, out):
     ----------
     t : float
         Plan time, s.
-    uff : (n_tab, 3) array
-        Right leg's hip, knee, ankle torque over one stride, sampled uniformly.
+    uff : (n_tab, 5) array
+        Right leg's hip, knee, ankle torque over one stride, sampled uniformly (columns
+        3, 4: the plan's torso pitch and rate, read by :func:`torso_ref_eval`).
     step_time : float
         T, s; the left leg runs the table half a stride (T) later.
     out : (6,) array, written
@@ -60,6 +62,20 @@ def uff_eval(t, uff, step_time, out):
         i1 = (i + 1) % n_tab
         for j in range(3):
             out[3 * leg + j] = (1.0 - f) * uff[i0, j] + f * uff[i1, j]
+
+
+@njit(cache=True, _nrt=False)
+def torso_ref_eval(t, uff, step_time):
+    """The plan's torso pitch and pitch rate (rad, rad/s) at plan time t, from columns 3
+    and 4 of the stride table (the torso under inverse dynamics repeats every footstep)."""
+    n_tab = uff.shape[0]
+    period = 2.0 * step_time
+    s = (t - period * np.floor(t / period)) / period * n_tab
+    i = int(np.floor(s))
+    f = s - i
+    i0 = i % n_tab
+    i1 = (i + 1) % n_tab
+    return (1.0 - f) * uff[i0, 3] + f * uff[i1, 3], (1.0 - f) * uff[i0, 4] + f * uff[i1, 4]
 
 
 @njit(cache=True, _nrt=False)
@@ -144,7 +160,8 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
         com_vx = 0.0
         for b in range(m.mass.shape[0]):
             com_vx += m.mass[b] * w.vel[b, 0]
-        _balance(q, qd, com_vx / total_mass, force, gains, ctrl)
+        phi_ref, phid_ref = torso_ref_eval(t, uff, step_time) if gains[3, 4] > 0.5 else (0.0, 0.0)
+        _balance(q, qd, com_vx / total_mass, force, gains, ctrl, phi_ref, phid_ref)
         status = substep(q, qd, ctrl, h, surface, m, w, force, u, True)  # _contact_state did the kinematics
         if status != OK:
             return status
@@ -170,7 +187,7 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
 
 
 @njit(cache=True, _nrt=False)
-def _balance(q, qd, com_vx, force, gains, ctrl):
+def _balance(q, qd, com_vx, force, gains, ctrl, phi_ref, phid_ref):
     """The baseline's balance terms (SIMBICON-style; documented in control/baseline.py).
 
     - Stance hip: on a loaded leg the hip does not track its planned angle relative to the
@@ -180,6 +197,9 @@ def _balance(q, qd, com_vx, force, gains, ctrl):
       while Kd_t h is small against the torso inertia, 3.4 kg m²).
     - Swing hip: the unloaded leg's hip target is held in the world frame (ψ_ref − φ2,
       rate ψ̇_ref − φ̇2) and moved by c_v (v_COM − v_plan) to place the foot.
+    - Both hold the torso at (φ_ref, φ̇_ref) instead of upright: the plan's torso pitch
+      under inverse dynamics with ``plan_torso``, else 0 (the world-frame thigh angle of
+      the plan is ψ_ref + φ_ref).
 
     ``force`` is the contact force of the previous substep.
     """
@@ -194,13 +214,13 @@ def _balance(q, qd, com_vx, force, gains, ctrl):
             share = 0.0
         # stance: hand the hip over to the torso-pitch law by the load share (the joint
         # row rebuilds its PD from the scaled gains)
-        ctrl[0, j] += share * (gains[3, 0] * q[2] + gains[3, 1] * qd[2])
+        ctrl[0, j] += share * (gains[3, 0] * (q[2] - phi_ref) + gains[3, 1] * (qd[2] - phid_ref))
         ctrl[3, j] *= 1.0 - share
         ctrl[4, j] *= 1.0 - share
         # swing: world-frame target and foot placement
         w_swing = 1.0 - share
-        ctrl[1, j] += w_swing * (-q[2] + gains[3, 2] * (com_vx - gains[3, 3]))
-        ctrl[2, j] -= w_swing * qd[2]  # the rate reference in the world frame too
+        ctrl[1, j] += w_swing * (phi_ref - q[2] + gains[3, 2] * (com_vx - gains[3, 3]))
+        ctrl[2, j] += w_swing * (phid_ref - qd[2])  # the rate reference in the world frame too
 
 
 #: foot load (fraction of body weight) above which a foot counts as down

@@ -26,10 +26,11 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 907.4832, knee: 1475.3368, ankle: 720.3338}
-  kd: {hip: 115.3305, knee: 113.3468, ankle: 15.9381}
+  kp: {hip: 983.4291, knee: 547.0211, ankle: 799.9492}
+  kd: {hip: 9.3757, knee: 37.3347, ankle: 45.0893}
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
   balance:
-    torso_kp: 1238.7580
-    torso_kd: 26.5739
-    swing_velocity_gain: 0.4073
+    torso_kp: 705.4081
+    torso_kd: 108.6600
+    swing_velocity_gain: 0.0534
+    plan_torso: true     # hold the torso at the plan's pitch (inverse dynamics), not upright

@@ -80,3 +80,44 @@ def test_residual_torque_enters_and_is_validated():
         sim.step(np.zeros(5))
     with pytest.raises(ValueError, match="n_steps"):
         sim.run(0)
+
+
+def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it():
+    """Columns 3, 4 of the feed-forward table are the torso's pitch and rate under inverse
+    dynamics (the same in both footsteps of the stride); the balance law holds the torso at
+    that reference only with ``plan_torso`` (then a torso on its reference gets no stance-hip
+    torque from it, and the swing-hip target moves by it), otherwise upright."""
+    from dataclasses import replace
+
+    from bridgewalk_env.gait.inverse_dynamics import simulate_plan
+    from bridgewalk_env.sim.walk import _balance, torso_ref_eval
+
+    sim = WalkSimulator("normal")
+    T = sim.plan.step_time
+    ref = simulate_plan(sim.plan, sim.body, 1.0, sim.dt)
+    for k in (int(0.1 * T / sim.dt), int(0.37 * T / sim.dt), int(0.8 * T / sim.dt)):
+        t = k * sim.dt  # a table row: the torso state at the substep start
+        phi, phid = ref["q"][k, 2], ref["qd"][k, 2]
+        for shift in (0.0, T):  # both footsteps of the stride
+            got = torso_ref_eval(t + shift, sim.uff, T)
+            assert got == pytest.approx((phi, phid), abs=1e-9)
+    assert np.ptp(sim.uff[:, 3]) > np.radians(1)  # the normal plan's torso rocks a few degrees
+    # the balance law: right foot loaded, left in swing
+    q, qd = np.zeros(9), np.zeros(9)
+    q[2], qd[2] = 0.05, 0.3
+    force = np.zeros((4, 2))
+    force[0, 1] = 700.0
+    for plan_torso in (False, True):
+        gains = replace(sim.gains, balance=replace(sim.gains.balance, plan_torso=plan_torso))
+        g = gains.kernel_array(sim.speed)
+        assert g[3, 4] == float(plan_torso)
+        ctrl = np.zeros((6, 6))
+        ref_phi, ref_phid = (0.05, 0.3) if plan_torso else (0.0, 0.0)
+        _balance(q, qd, sim.speed, force, g, ctrl, ref_phi, ref_phid)
+        stance_torque = ctrl[0, 0]
+        swing_target = ctrl[1, 3]
+        if plan_torso:  # the torso is on its reference
+            assert stance_torque == 0.0 and swing_target == 0.0
+        else:
+            assert stance_torque == pytest.approx(g[3, 0] * 0.05 + g[3, 1] * 0.3)
+            assert swing_target == pytest.approx(-0.05)
