@@ -26,11 +26,11 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 983.4291, knee: 547.0211, ankle: 799.9492}
-  kd: {hip: 9.3757, knee: 37.3347, ankle: 45.0893}
+  kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}
+  kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
   balance:
-    torso_kp: 705.4081
-    torso_kd: 108.6600
-    swing_velocity_gain: 0.0534
+    torso_kp: 1105.5173
+    torso_kd: 73.6788
+    swing_velocity_gain: 0.0648
     plan_torso: true     # hold the torso at the plan's pitch (inverse dynamics), not upright
