@@ -10,6 +10,7 @@ human walk.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -167,7 +168,22 @@ class CostWeights:
     10-ms mean vertical ground force falling below ``SUPPORT_MIN`` (walking has double
     support: the trailing foot carries load until the leading heel has landed; the
     ``flight`` term alone let the plan unload both feet for a few ms before heel strike).
-    ``footsteps`` is how many footsteps from the plan's start are judged (not a weight).
+    ``swings`` on each lift-off per foot missing or extra against the gait's template
+    (legs-together: two per stride — the joining foot must touch down beside the other
+    before it leads; without the term the optimiser merged the two swings into one
+    long swing past the stance foot, a normal walk). ``footsteps`` is how many
+    footsteps from the plan's start are judged (not a weight). ``normative`` (rad⁻¹) on
+    how far the right leg's joint extremes lie outside the bands of walking
+    (``NORMATIVE_DEG``: each joint's smallest and largest angle over the judged
+    footsteps; summed over joints; the range of motion of ``joint_limit`` is wider).
+    ``torso_range`` (rad⁻¹) on the torso pitch range, squared (eq. 12 has it linear with
+    weight 1: a plan that rocks the torso ±4° walks under inverse dynamics, but the
+    baseline holds the torso upright, which swings the legs 4° off the plan and trips the
+    swing foot). ``clearance`` (m⁻¹) on how far a swinging foot's lowest point dips
+    below ``CLEARANCE_MIN`` over the middle of its swing (summed over the swings; a foot
+    skimming the ground at 1 cm lands early at the first error). ``swings``,
+    ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the shipped plans
+    record the weights they were optimised with).
     """
 
     c: float = 10.0
@@ -179,11 +195,76 @@ class CostWeights:
     flight: float = 10.0
     impact: float = 3.0
     support: float = 3.0
+    swings: float = 0.0
+    normative: float = 0.0
+    torso_range: float = 0.0
+    clearance: float = 0.0
     footsteps: int = 2
 
     def __post_init__(self) -> None:
         if not 1 <= self.footsteps <= 10:
             raise ValueError(f"footsteps must lie in [1, 10], got {self.footsteps}")
+
+
+@lru_cache(maxsize=None)
+def _template_swings(name: str) -> int | None:
+    """Swings per leg per stride of gait ``name``'s template (None: not a known gait)."""
+    from .template import GAITS, load_template
+
+    return len(load_template(name)[0].swings) if name in GAITS else None
+
+
+def _swing_count_error(name: str, grf: np.ndarray, weight: float, footsteps: int) -> float:
+    """Lift-offs per foot missing or extra over the judged footsteps against the gait's
+    template (0 for a plan of no known gait). A foot is loaded above the simulator's
+    heel-strike threshold (:data:`~bridgewalk_env.sim.walk.LOAD_FRACTION`); a bounce
+    after a landing is an extra lift-off."""
+    from ..sim.walk import LOAD_FRACTION
+
+    swings = _template_swings(name)
+    if swings is None:
+        return 0.0
+    expected = swings * footsteps / 2.0
+    slack = 0.5 * (footsteps % 2)  # an odd count of footsteps ends mid-stride
+    error = 0.0
+    for foot in (slice(0, 2), slice(2, 4)):
+        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+        lift_offs = int(np.count_nonzero(loaded[:-1] & ~loaded[1:]))
+        error += max(0.0, abs(lift_offs - expected) - slack)
+    return error
+
+
+#: bands of the extremes of the joint angles of walking, deg: per joint (hip, knee, ankle)
+#: ((lowest min, highest min), (lowest max, highest max)). DATA.md (Perry, Winter): hip
+#: extends ≈ 10° at toe-off and flexes ≈ 20-30° in late swing; the knee flexes 60-70° in
+#: swing and nearly straightens at heel strike; the ankle dorsiflexes ≈ 10° in late stance
+#: and plantarflexes 15-25° after toe-off; each band a few degrees inside the normative
+#: ranges that tests/gait checks
+NORMATIVE_DEG = (((-20.0, -5.0), (18.0, 35.0)), ((-75.0, -55.0), (-30.0, 0.0)), ((-30.0, -8.0), (5.0, 20.0)))
+
+#: lowest height of a swinging foot's contact points over the middle of the swing
+#: (``CLEARANCE_WINDOW`` of its duration) below which ``clearance`` counts, m (human
+#: minimum toe clearance in swing ≈ 1-2 cm; Winter)
+CLEARANCE_MIN = 0.02
+CLEARANCE_WINDOW = (0.2, 0.8)
+
+
+def _clearance_deficit(pos: np.ndarray, grf: np.ndarray, weight: float, dt: float) -> float:
+    """Sum over the swings (unloaded at least ``MIN_SWING_TIME``, begun and ended inside the
+    record) of max(0, CLEARANCE_MIN − lowest contact point of the foot over the middle of
+    the swing), m. ``pos`` (n, 4, 2) contact point positions, ``grf`` (n − 1, 4, 2)."""
+    from ..sim.walk import LOAD_FRACTION, MIN_SWING_TIME
+
+    total = 0.0
+    for foot in (slice(0, 2), slice(2, 4)):
+        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+        edges = np.flatnonzero(np.diff(loaded.astype(np.int8)))  # k: loaded changes after k
+        for a, b in zip(edges[:-1], edges[1:]):
+            if loaded[a] and not loaded[a + 1] and (b - a) * dt >= MIN_SWING_TIME:  # a swing a+1..b
+                lo, hi = (int(a + 1 + f * (b - a)) for f in CLEARANCE_WINDOW)
+                lowest = float(pos[lo:hi + 1, foot, 1].min())
+                total += max(0.0, CLEARANCE_MIN - lowest)
+    return total
 
 
 #: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
@@ -238,9 +319,16 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     window = max(1, int(round(0.01 / dt)))
     mean10 = np.convolve(vertical, np.ones(window) / window, mode="valid")
     terms["support"] = (weights.support * max(0.0, SUPPORT_MIN - float(mean10.min()))) ** 2
+    terms["swings"] = (weights.swings * _swing_count_error(plan.name, sim["grf"], body.weight, weights.footsteps)) ** 2
     limits = np.array(body.config.joint_limits_deg.radians())
     beyond = np.maximum(q[:, 3:] - limits[:, 1], limits[:, 0] - q[:, 3:]).max()
     terms["joint_limit"] = (weights.joint_limit * max(0.0, float(beyond))) ** 2
+    bands = np.radians(NORMATIVE_DEG)  # (joint, min/max, low/high)
+    extremes = np.stack([q[:, 3:6].min(axis=0), q[:, 3:6].max(axis=0)], axis=1)  # (joint, min/max)
+    outside = np.maximum(0.0, np.maximum(bands[..., 0] - extremes, extremes - bands[..., 1])).sum()
+    terms["normative"] = (weights.normative * float(outside)) ** 2
+    terms["torso_range"] = (weights.torso_range * float(np.ptp(q[:, 2]))) ** 2
+    terms["clearance"] = (weights.clearance * _clearance_deficit(pos, sim["grf"], body.weight, dt)) ** 2
     u_rms = np.sqrt(np.mean(sim["u"] ** 2))
     terms["torque"] = weights.torque * u_rms / (body.weight * body.config.leg_length)
     total = float(sum(terms.values()))

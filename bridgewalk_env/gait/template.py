@@ -68,6 +68,9 @@ class GaitTemplate:
         0.61 m/s).
     slow_phase : float
         Stride phase in [0, 1) at which the hip is slowest.
+    hip_lead : float or None
+        Hip x at phase 0 ahead of the right foothold, in step lengths (None: the gait's
+        default, see :func:`_hip_offset`).
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -83,6 +86,7 @@ class GaitTemplate:
     bob_scale: float = 1.0
     speed_swing: float = 0.0
     slow_phase: float = 0.0
+    hip_lead: float | None = None
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -104,7 +108,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
-                       cfg.speed_swing, cfg.slow_phase)
+                       cfg.speed_swing, cfg.slow_phase, cfg.hip_lead)
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -132,6 +136,7 @@ class _TemplateConfig:
     bob_scale: float = 1.0
     speed_swing: float = 0.0
     slow_phase: float = 0.0
+    hip_lead: float | None = None
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -153,6 +158,8 @@ class _TemplateConfig:
         check_range("speed_swing", self.speed_swing, 0.0, 0.9)
         check_range("slow_phase", self.slow_phase, 0.0, 1.0, high_open=True)
         check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
+        if self.hip_lead is not None:
+            check_range("hip_lead", self.hip_lead, -1.0, 1.0)
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
             raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
 
@@ -289,8 +296,10 @@ def _hip_offset(tpl: GaitTemplate, a: float) -> float:
     """Hip x at phase 0 relative to the right foothold.
 
     Normal gait: the right heel strikes a ahead of the left foot, the hip about midway.
-    Legs-together: the feet are together under the hip.
+    Legs-together: the feet are together under the hip. ``hip_lead`` overrides both.
     """
+    if tpl.hip_lead is not None:
+        return tpl.hip_lead * a
     return -0.5 * a if len(tpl.swings) == 1 else 0.0
 
 

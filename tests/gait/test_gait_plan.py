@@ -122,8 +122,13 @@ def test_planned_touchdowns_are_where_the_plan_lands(body, name):
 
 @pytest.mark.parametrize("name", GAITS)
 def test_optimised_gait_beats_its_initial_guess_tenfold(name, body):
-    j0 = footstep_cost(initial_plan(name, body), body)
-    j1 = footstep_cost(load_gait(name), body)
+    """J of the shipped plan and of its template, both under the weights the plan was
+    optimised with (recorded in its file: legs-together is judged over four footsteps,
+    normal over two)."""
+    plan = load_gait(name)
+    weights = CostWeights(**plan.meta["optimisation"]["weights"])
+    j0 = footstep_cost(initial_plan(name, body), body, weights)
+    j1 = footstep_cost(plan, body, weights)
     assert j1 * 10 <= j0, (j0, j1)
 
 
@@ -323,3 +328,92 @@ def test_template_hip_speed_swing(body, tmp_path):
         bad.write_text(yaml.safe_dump({**raw, key: value}))
         with pytest.raises(ValueError, match=key):
             load_template("legs-together", bad)
+
+
+def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
+    """``hip_lead`` puts the hip that many step lengths ahead of the right foothold at
+    phase 0 and shifts the whole hip path by it; unset, the gait's default (legs-together:
+    over the feet); outside [-1, 1] it is refused, naming it."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import load_template, template_angles
+
+    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    raw.pop("hip_lead", None)
+    hips = {}
+    for lead in (None, 0.0, 0.1):
+        p = tmp_path / f"lead_{lead}.yaml"
+        p.write_text(yaml.safe_dump({**raw, **({} if lead is None else {"hip_lead": lead})}))
+        tpl, st = load_template("legs-together", p)
+        hips[lead] = template_angles(tpl, body, st["step_length"], 100)[2]
+    a = st["step_length"]
+    np.testing.assert_allclose(hips[None], hips[0.0])
+    assert hips[0.1][0, 0] == pytest.approx(0.1 * a)
+    np.testing.assert_allclose(hips[0.1][:, 0] - hips[0.0][:, 0], 0.1 * a, atol=1e-12)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**raw, "hip_lead": 1.5}))
+    with pytest.raises(ValueError, match="hip_lead"):
+        load_template("legs-together", bad)
+
+
+@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
+    strict=True, reason="open (issue 4): the shipped legs-together plan was optimised without the "
+    "swings term and lifts each foot off once per stride, not twice"))])
+def test_shipped_plans_keep_their_templates_swings(body, name):
+    """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
+    its template swings (legs-together: twice — the joining foot touches down beside the
+    other before it leads; normal: once), and the swings term sees a contact bounce."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+
+    plan = load_gait(name)
+    sim = simulate_plan(plan, body, 2.0)
+    assert ID._swing_count_error(name, sim["grf"], body.weight, 2) == 0
+    grf = sim["grf"].copy()
+    load = grf[:, :2, 1].sum(axis=1)
+    k = int(np.flatnonzero(load > 0.5 * body.weight)[0]) + 100  # 0.1 s into a stance
+    grf[k:k + 20, :2, 1] = 0.0  # 20 ms in the air, then back: a bounce
+    assert ID._swing_count_error(name, grf, body.weight, 2) == 1
+
+
+def test_clearance_deficit_counts_swings_that_skim_the_ground():
+    """A swing (unloaded >= MIN_SWING_TIME, inside the record) whose lowest foot point over
+    the middle of the swing is 1 cm up counts CLEARANCE_MIN - 1 cm; a 2-cm-high dip outside
+    that window, a short unloading and a swing cut by the record's end do not count."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+    from bridgewalk_env.sim.walk import MIN_SWING_TIME
+
+    dt, n, weight = 1e-3, 1000, 700.0
+    grf = np.zeros((n - 1, 4, 2))
+    grf[:, 2:, 1] = weight  # left foot always down
+    grf[:, :2, 1] = 0.5 * weight
+    pos = np.zeros((n, 4, 2))
+    s0, s1 = 100, 400  # right swing: unloaded 100..399 (0.3 s)
+    grf[s0:s1, :2, 1] = 0.0
+    pos[s0:s1, :2, 1] = 0.05
+    pos[s0 + 150:s0 + 160, 1, 1] = 0.01  # toe dips to 1 cm mid-swing
+    pos[s0 + 5:s0 + 15, 0, 1] = 0.0  # heel at the ground just after lift-off: outside the window
+    short = 600
+    grf[short:short + int(0.5 * MIN_SWING_TIME / dt), :2, 1] = 0.0  # a 50-ms unloading
+    grf[900:, :2, 1] = 0.0  # a swing the record cuts off
+    pos[900:, :2, 1] = 0.0
+    assert ID._clearance_deficit(pos, grf, weight, dt) == pytest.approx(ID.CLEARANCE_MIN - 0.01)
+    pos[s0 + 150:s0 + 160, 1, 1] = 0.05
+    assert ID._clearance_deficit(pos, grf, weight, dt) == 0.0
+
+
+def test_new_cost_terms_default_off_and_add_their_squares(body):
+    """``swings``, ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the
+    shipped plans were optimised without them); set, J grows by exactly the squared term
+    (the torso's pitch range from the plan's simulation, computed here); the normative
+    bands hold the normal plan (0) but not a plan flexing the hip to 47 deg."""
+    plan = load_gait("normal")
+    j0, t0 = footstep_cost(plan, body, details=True)
+    assert all(t0[k] == 0.0 for k in ("swings", "normative", "torso_range", "clearance"))
+    assert footstep_cost(plan, body, CostWeights(normative=20.0)) == j0
+    lt = load_gait("legs-together")
+    assert np.degrees(lt.evaluate(np.linspace(0, lt.period, 200))[0][:, 0]).max() > 40
+    assert footstep_cost(lt, body, CostWeights(normative=20.0)) > footstep_cost(lt, body) + 1.0
+    j1, t1 = footstep_cost(plan, body, CostWeights(torso_range=10.0), details=True)
+    phi = simulate_plan(plan, body, 2.0)["q"][:, 2]
+    assert j1 - j0 == pytest.approx((10.0 * np.ptp(phi)) ** 2, rel=1e-9)
