@@ -181,7 +181,9 @@ class CostWeights:
     baseline holds the torso upright, which swings the legs 4° off the plan and trips the
     swing foot). ``clearance`` (m⁻¹) on how far a swinging foot's lowest point dips
     below ``CLEARANCE_MIN`` over the middle of its swing (summed over the swings; a foot
-    skimming the ground at 1 cm lands early at the first error). Both 0 by default.
+    skimming the ground at 1 cm lands early at the first error). ``swings``,
+    ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the shipped plans
+    record the weights they were optimised with).
     """
 
     c: float = 10.0
@@ -193,8 +195,8 @@ class CostWeights:
     flight: float = 10.0
     impact: float = 3.0
     support: float = 3.0
-    swings: float = 3.0
-    normative: float = 20.0
+    swings: float = 0.0
+    normative: float = 0.0
     torso_range: float = 0.0
     clearance: float = 0.0
     footsteps: int = 2

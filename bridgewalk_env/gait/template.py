@@ -4,7 +4,8 @@ Hand-picked joint angles rarely put both feet on the ground together in double s
 so the initial guess of the optimisation is built the way a gait lab reconstructs one:
 from where the feet are, leg inverse kinematics gives the joint angles.
 
-- The torso stays upright (φ2 = 0) and the hip moves forward at the walking speed a/T.
+- The torso stays upright (φ2 = 0) and the hip moves forward at the walking speed a/T
+  (on average: ``speed_swing`` varies it once per footstep).
 - A foot in stance rolls over its heel after heel strike (heel rocker), lies flat, then
   rolls over its toe before toe-off (forefoot rocker), with the foot pitch angles of
   normal walking (≈ +10° at heel strike, ≈ −20° at toe-off; Perry, Winter).
@@ -311,7 +312,7 @@ def _hip_offset(tpl: GaitTemplate, a: float) -> float:
     """Hip x at phase 0 relative to the right foothold.
 
     Normal gait: the right heel strikes a ahead of the left foot, the hip about midway.
-    Legs-together: the feet are together under the hip.
+    Legs-together: the feet are together under the hip. ``hip_lead`` overrides both.
     """
     if tpl.hip_lead is not None:
         return tpl.hip_lead * a

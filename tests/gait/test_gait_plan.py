@@ -211,33 +211,6 @@ def test_template_swing_options(body, tmp_path):
             load_template("normal", bad)
 
 
-def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
-    """``hip_lead`` puts the hip that many step lengths ahead of the right foothold at
-    phase 0 and shifts the whole hip path by it; unset, the gait's default (legs-together:
-    over the feet); outside [-1, 1] it is refused, naming it."""
-    import yaml
-
-    from bridgewalk_env.config import default_config_path
-    from bridgewalk_env.gait.template import load_template, template_angles
-
-    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
-    raw.pop("hip_lead", None)
-    hips = {}
-    for lead in (None, 0.0, 0.1):
-        p = tmp_path / f"lead_{lead}.yaml"
-        p.write_text(yaml.safe_dump({**raw, **({} if lead is None else {"hip_lead": lead})}))
-        tpl, st = load_template("legs-together", p)
-        hips[lead] = template_angles(tpl, body, st["step_length"], 100)[2]
-    a = st["step_length"]
-    np.testing.assert_allclose(hips[None], hips[0.0])
-    assert hips[0.1][0, 0] == pytest.approx(0.1 * a)
-    np.testing.assert_allclose(hips[0.1][:, 0] - hips[0.0][:, 0], 0.1 * a, atol=1e-12)
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump({**raw, "hip_lead": 1.5}))
-    with pytest.raises(ValueError, match="hip_lead"):
-        load_template("legs-together", bad)
-
-
 def test_normal_template_flexes_the_knee_in_loading_response(body):
     """The normal template: knee ≈ 0-5° flexed at heel strike, 15-20° in loading response,
     straighter again in mid-stance; hip flexion at most ≈ 30-35° (DATA.md)."""
@@ -292,22 +265,6 @@ def test_a_contact_bounce_is_not_a_landing(body, monkeypatch):
     monkeypatch.setattr(ID, "simulate_plan", with_bounce)
     assert ID.plan_landings(plan, body) == plan.touchdowns
 
-
-@pytest.mark.parametrize("name", GAITS)
-def test_shipped_plans_keep_their_templates_swings(body, name):
-    """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
-    its template swings (legs-together: twice — the joining foot touches down beside the
-    other before it leads; normal: once), and the swings term sees a contact bounce."""
-    import bridgewalk_env.gait.inverse_dynamics as ID
-
-    plan = load_gait(name)
-    sim = simulate_plan(plan, body, 2.0)
-    assert ID._swing_count_error(name, sim["grf"], body.weight, 2) == 0
-    grf = sim["grf"].copy()
-    load = grf[:, :2, 1].sum(axis=1)
-    k = int(np.flatnonzero(load > 0.5 * body.weight)[0]) + 100  # 0.1 s into a stance
-    grf[k:k + 20, :2, 1] = 0.0  # 20 ms in the air, then back: a bounce
-    assert ID._swing_count_error(name, grf, body.weight, 2) == 1
 
 def test_a_landing_right_after_the_start_is_taken_from_the_second_stride(body, monkeypatch):
     """Both feet count as down when a walk starts, so a foot landing within 0.1 s of the
@@ -369,6 +326,50 @@ def test_template_hip_speed_swing(body, tmp_path):
             load_template("legs-together", bad)
 
 
+def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
+    """``hip_lead`` puts the hip that many step lengths ahead of the right foothold at
+    phase 0 and shifts the whole hip path by it; unset, the gait's default (legs-together:
+    over the feet); outside [-1, 1] it is refused, naming it."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import load_template, template_angles
+
+    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    raw.pop("hip_lead", None)
+    hips = {}
+    for lead in (None, 0.0, 0.1):
+        p = tmp_path / f"lead_{lead}.yaml"
+        p.write_text(yaml.safe_dump({**raw, **({} if lead is None else {"hip_lead": lead})}))
+        tpl, st = load_template("legs-together", p)
+        hips[lead] = template_angles(tpl, body, st["step_length"], 100)[2]
+    a = st["step_length"]
+    np.testing.assert_allclose(hips[None], hips[0.0])
+    assert hips[0.1][0, 0] == pytest.approx(0.1 * a)
+    np.testing.assert_allclose(hips[0.1][:, 0] - hips[0.0][:, 0], 0.1 * a, atol=1e-12)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**raw, "hip_lead": 1.5}))
+    with pytest.raises(ValueError, match="hip_lead"):
+        load_template("legs-together", bad)
+
+
+@pytest.mark.parametrize("name", GAITS)
+def test_shipped_plans_keep_their_templates_swings(body, name):
+    """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
+    its template swings (legs-together: twice — the joining foot touches down beside the
+    other before it leads; normal: once), and the swings term sees a contact bounce."""
+    import bridgewalk_env.gait.inverse_dynamics as ID
+
+    plan = load_gait(name)
+    sim = simulate_plan(plan, body, 2.0)
+    assert ID._swing_count_error(name, sim["grf"], body.weight, 2) == 0
+    grf = sim["grf"].copy()
+    load = grf[:, :2, 1].sum(axis=1)
+    k = int(np.flatnonzero(load > 0.5 * body.weight)[0]) + 100  # 0.1 s into a stance
+    grf[k:k + 20, :2, 1] = 0.0  # 20 ms in the air, then back: a bounce
+    assert ID._swing_count_error(name, grf, body.weight, 2) == 1
+
+
 def test_clearance_deficit_counts_swings_that_skim_the_ground():
     """A swing (unloaded >= MIN_SWING_TIME, inside the record) whose lowest foot point over
     the middle of the swing is 1 cm up counts CLEARANCE_MIN - 1 cm; a 2-cm-high dip outside
@@ -396,12 +397,20 @@ def test_clearance_deficit_counts_swings_that_skim_the_ground():
 
 
 def test_new_cost_terms_default_off_and_add_their_squares(body):
-    """``torso_range`` and ``clearance`` are 0 by default (the shipped plans' J are unchanged);
-    set, J grows by exactly their squared terms (the torso's pitch range from the plan's
-    simulation, computed here)."""
+    """``swings``, ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the
+    shipped plans were optimised without them); set, J grows by exactly the squared term
+    (the torso's pitch range from the plan's simulation, computed here); the normative
+    bands hold the normal plan (0) but not the same plan with its hip angles scaled 1.6x
+    (flexion past 40 deg)."""
     plan = load_gait("normal")
     j0, t0 = footstep_cost(plan, body, details=True)
-    assert t0["torso_range"] == 0.0 and t0["clearance"] == 0.0
+    assert all(t0[k] == 0.0 for k in ("swings", "normative", "torso_range", "clearance"))
+    assert footstep_cost(plan, body, CostWeights(normative=20.0)) == j0
+    points = plan.points.copy()
+    points[:, 0] *= 1.6  # the hip (column 0 of the supporting points)
+    wide = plan.with_parameters(np.concatenate([points.ravel(), plan.torso]))
+    assert np.degrees(wide.evaluate(np.linspace(0, wide.period, 200))[0][:, 0]).max() > 40
+    assert footstep_cost(wide, body, CostWeights(normative=20.0)) > footstep_cost(wide, body) + 1.0
     j1, t1 = footstep_cost(plan, body, CostWeights(torso_range=10.0), details=True)
     phi = simulate_plan(plan, body, 2.0)["q"][:, 2]
     assert j1 - j0 == pytest.approx((10.0 * np.ptp(phi)) ** 2, rel=1e-9)
