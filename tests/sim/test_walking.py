@@ -31,14 +31,10 @@ def test_most_perturbed_starts_complete(sim):
     assert done >= 5
 
 
-def test_the_gait_looks_like_walking(sim, request):
+def test_the_gait_looks_like_walking(sim):
     """No flight phase, no stamping, plausible cadence and speed (DATA.md: 100-120 steps/min).
 
     Cadence counts heel strikes per minute: one per footstep (normal), two (legs-together)."""
-    if sim.plan.name == "legs-together":
-        request.node.add_marker(pytest.mark.xfail(strict=True, reason=(
-            "open (issue 4): in closed loop the legs-together gait's vertical force dips to 0.04 BW, "
-            "it stamps at 1.86 body weights (walking: 1.2-1.5) and walks 13 % faster than planned")))
     sim.reset()
     out = sim.run(20, record=True)
     traj = out["trajectory"]
