@@ -191,29 +191,45 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
         if state is not None:  # swinging from x0 to x0 + adv·a
             s0, s1, adv, x0 = state
             u = (t - s0) / (s1 - s0)
-            p_start = _rocker_ankle(toe, tpl.toe_pitch, x0, cfg.ankle_height)
+            toe_pitch = tpl.toe_pitch * _rocker_scale(tpl, _stance_before(tpl, s0))
+            p_start = _rocker_ankle(toe, toe_pitch, x0, cfg.ankle_height)
             p_end = _rocker_ankle(heel, tpl.heel_pitch, x0 + adv * a, cfg.ankle_height)
             ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * _smooth(u)
             descent = _smooth(u) if tpl.smooth_descent else u
             # lift: sin² bump with its peak moved to lift_peak (u ** p = ½ there)
             bump = np.sin(np.pi * u ** (np.log(0.5) / np.log(tpl.lift_peak))) ** 2
             ankle[i, 1] = p_start[1] + (p_end[1] - p_start[1]) * descent + tpl.lift * bump
-            pitch[i] = tpl.toe_pitch + (tpl.heel_pitch - tpl.toe_pitch) * _smooth(u)
+            pitch[i] = toe_pitch + (tpl.heel_pitch - toe_pitch) * _smooth(u)
             continue
         # stance: time since the last landing and until the next lift-off
         since = min(((t - s1) % 1.0) for (s0, s1, _) in tpl.swings)
         until = min(((s0 - t) % 1.0) for (s0, s1, _) in tpl.swings)
-        if since < tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
-            th = tpl.heel_pitch * (1.0 - _smooth(since / tpl.heel_rocker))
+        k = _rocker_scale(tpl, since + until)  # a foot that only taps the ground rolls less
+        if since < k * tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
+            th = tpl.heel_pitch * (1.0 - _smooth(since / (k * tpl.heel_rocker)))
             ankle[i] = _rocker_ankle(heel, th, x0, cfg.ankle_height)
             pitch[i] = th
-        elif until < tpl.toe_rocker:  # forefoot rocker: 0 -> toe_pitch about the toe
-            th = tpl.toe_pitch * (1.0 - _smooth(until / tpl.toe_rocker))
+        elif until < k * tpl.toe_rocker:  # forefoot rocker: 0 -> toe_pitch about the toe
+            th = k * tpl.toe_pitch * (1.0 - _smooth(until / (k * tpl.toe_rocker)))
             ankle[i] = _rocker_ankle(toe, th, x0, cfg.ankle_height)
             pitch[i] = th
         else:
             ankle[i] = (x0, cfg.ankle_height)
     return ankle, pitch
+
+
+def _stance_before(tpl: GaitTemplate, s0: float) -> float:
+    """Stride phase the foot has stood before the swing that starts at ``s0``."""
+    return min(((s0 - s1) % 1.0) for (_, s1, _) in tpl.swings)
+
+
+def _rocker_scale(tpl: GaitTemplate, stance: float) -> float:
+    """Heel and forefoot rockers (durations and toe-off pitch) scaled down for a stance
+    shorter than both together: a foot that only taps the ground between two swings (the
+    joining foot of the legs-together gait, which leads next) cannot roll over heel and
+    toe, and a full toe-off pitch right after its landing would be a jump in the foot's
+    attitude."""
+    return min(1.0, stance / (tpl.heel_rocker + tpl.toe_rocker))
 
 
 def _rocker_ankle(point, pitch, x_flat, ankle_height):

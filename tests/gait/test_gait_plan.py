@@ -64,9 +64,7 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
     assert max(np.abs(lowest)) < 0.02  # m
 
 
-@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
-    strict=True, reason="open (issue 4): the legs-together plan flexes the hip to 47 deg, above the "
-    "normative 30-35 deg peak; its template has not been revised like the normal one"))])
+@pytest.mark.parametrize("name", GAITS)
 def test_normative_joint_ranges(body, name):
     """Joint angles of the shipped plans lie in the normative ranges of slow walking (DATA.md)."""
     plan = load_gait(name)
@@ -102,9 +100,7 @@ def test_prescribed_simulation_follows_the_plan_and_its_torques_match(plan, body
     np.testing.assert_allclose(sim["u"][i], u, rtol=0.05, atol=3.0)  # substep average vs instant
 
 
-@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
-    strict=True, reason="open (issue 4): the legs-together plan lands its right foot at stride phase "
-    "0.35 under inverse dynamics, its touchdowns say 0.22 and 0.0 (the template's)"))])
+@pytest.mark.parametrize("name", GAITS)
 def test_planned_touchdowns_are_where_the_plan_lands(body, name):
     """The baseline's phase reset jumps the clock to ``plan.touchdowns`` when a foot lands,
     so they must be where the right foot lands under inverse dynamics (the optimiser moves
@@ -357,9 +353,7 @@ def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
         load_template("legs-together", bad)
 
 
-@pytest.mark.parametrize("name", ["normal", pytest.param("legs-together", marks=pytest.mark.xfail(
-    strict=True, reason="open (issue 4): the shipped legs-together plan was optimised without the "
-    "swings term and lifts each foot off once per stride, not twice"))])
+@pytest.mark.parametrize("name", GAITS)
 def test_shipped_plans_keep_their_templates_swings(body, name):
     """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
     its template swings (legs-together: twice — the joining foot touches down beside the
@@ -406,14 +400,17 @@ def test_new_cost_terms_default_off_and_add_their_squares(body):
     """``swings``, ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the
     shipped plans were optimised without them); set, J grows by exactly the squared term
     (the torso's pitch range from the plan's simulation, computed here); the normative
-    bands hold the normal plan (0) but not a plan flexing the hip to 47 deg."""
+    bands hold the normal plan (0) but not the same plan with its hip angles scaled 1.6x
+    (flexion past 40 deg)."""
     plan = load_gait("normal")
     j0, t0 = footstep_cost(plan, body, details=True)
     assert all(t0[k] == 0.0 for k in ("swings", "normative", "torso_range", "clearance"))
     assert footstep_cost(plan, body, CostWeights(normative=20.0)) == j0
-    lt = load_gait("legs-together")
-    assert np.degrees(lt.evaluate(np.linspace(0, lt.period, 200))[0][:, 0]).max() > 40
-    assert footstep_cost(lt, body, CostWeights(normative=20.0)) > footstep_cost(lt, body) + 1.0
+    points = plan.points.copy()
+    points[:, 0] *= 1.6  # the hip (column 0 of the supporting points)
+    wide = plan.with_parameters(np.concatenate([points.ravel(), plan.torso]))
+    assert np.degrees(wide.evaluate(np.linspace(0, wide.period, 200))[0][:, 0]).max() > 40
+    assert footstep_cost(wide, body, CostWeights(normative=20.0)) > footstep_cost(wide, body) + 1.0
     j1, t1 = footstep_cost(plan, body, CostWeights(torso_range=10.0), details=True)
     phi = simulate_plan(plan, body, 2.0)["q"][:, 2]
     assert j1 - j0 == pytest.approx((10.0 * np.ptp(phi)) ** 2, rel=1e-9)
