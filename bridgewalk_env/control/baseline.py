@@ -15,7 +15,12 @@ van de Panne 2007) does:
 - **swing hip in the world frame, with foot placement**: the unloaded leg's hip target
   is ψ_des − φ2 (a world-frame thigh angle) moved by c_v (v_COM − v_plan);
 - **phase reset**: when a swinging foot lands, the plan clock jumps to the planned
-  touchdown nearest to it (within 0.3 T), so the plan follows the body.
+  touchdown nearest to it (within 0.3 T), so the plan follows the body;
+- **plan torso** (``BalanceGains.plan_torso``, legs-together): both hip rules hold the
+  torso at the plan's pitch and pitch rate under inverse dynamics (a stride table
+  beside u_ff) instead of upright, so the swing thigh keeps its planned world angle
+  ψ_des + φ2,plan. Off for the normal gait (its plan rocks ±1.9°; its gains and the
+  results built on them were made upright).
 
 The loads used are the last substep's contact forces, carried between calls with the
 phase-reset timers (``ctrl_state`` of :func:`bridgewalk_env.sim.walk.walk`), so the
@@ -60,6 +65,7 @@ class BalanceGains:
     torso_kd: float
     swing_velocity_gain: float
     plan_torso: bool = False
+    """Hold the torso at the plan's pitch under inverse dynamics instead of upright."""
 
     def __post_init__(self) -> None:
         check_nonnegative("torso_kp", self.torso_kp)

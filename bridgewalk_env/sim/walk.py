@@ -93,8 +93,9 @@ def walk(q, qd, clock, n, h, breaks, coefs, step_time, uff, gains, residual, tou
         Substep, s.
     breaks, coefs, step_time
         The gait plan (:meth:`GaitPlan.kernel_arrays`).
-    uff : (n_tab, 3) array
-        Feed-forward stride table (:func:`uff_eval`).
+    uff : (n_tab, 5) array
+        Feed-forward stride table (:func:`uff_eval`; columns 3, 4 the plan's torso pitch
+        and rate, :func:`torso_ref_eval`).
     gains : (4, 6) array
         Rows of :data:`GAIN_ROWS`.
     residual : (6,) array

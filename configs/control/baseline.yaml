@@ -11,12 +11,14 @@
 # (`bridgewalk gait tune --gait normal --maxiter 15 --popsize 6 --seed 0`, started from the
 # previous gains; robustness 0.884, 430 s on one core; the factors above plus a support
 # factor: 1 while the vertical ground force stays above 0.25 BW, 0 at no load).
-# legs-together: tuned for the plan of 2026-12 (template with a varying hip speed, judged
-# over four footsteps) with the graded score (each factor exp(-3 d) instead of max(0, 1 - d):
-# with the clipped factors every candidate scored 0 for this plan), 3 perturbed starts, three
-# rounds, each started from the previous gains: `bridgewalk gait tune --gait legs-together
-# --graded --starts 3 --workers -1` (defaults: 0.0 -> 0.053), then `--maxiter 20 --popsize 8
-# --seed 1` (0.062), then `--maxiter 30 --popsize 10 --seed 2` (0.234, 334 s on two cores).
+# legs-together: tuned for the plan of 2026-12-12 (template with the hip ahead of the joined
+# feet, judged over four footsteps) with the graded score (each factor exp(-3 d) instead of
+# max(0, 1 - d)), 3 perturbed starts, and the torso held at the plan's pitch (plan_torso: the
+# plan rocks the torso +-3.6 deg under inverse dynamics; held upright, the swing leg swung
+# 4 deg off its planned world angle, the toe hit the ground 0.15 s early and every gain set
+# fell within 20 footsteps): `bridgewalk gait tune --gait legs-together --graded --maxiter 20
+# --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
+# 0.732, 783 s on two cores).
 normal:
   kp: {hip: 1329.5174, knee: 1169.6506, ankle: 495.4586}   # N m/rad
   kd: {hip: 19.3608, knee: 105.1682, ankle: 17.3403}       # N m s/rad
@@ -26,11 +28,11 @@ normal:
     torso_kd: 92.5517          # N m s/rad
     swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
-  kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}
-  kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}
-  torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}
+  kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
+  kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad
+  torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1105.5173
-    torso_kd: 73.6788
-    swing_velocity_gain: 0.0648
-    plan_torso: true     # hold the torso at the plan's pitch (inverse dynamics), not upright
+    torso_kp: 1105.5173         # N m/rad
+    torso_kd: 73.6788           # N m s/rad
+    swing_velocity_gain: 0.0648 # rad per m/s
+    plan_torso: true            # hold the torso at the plan's pitch (inverse dynamics), not upright
