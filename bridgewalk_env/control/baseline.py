@@ -71,6 +71,8 @@ class BalanceGains:
         check_nonnegative("torso_kp", self.torso_kp)
         check_nonnegative("torso_kd", self.torso_kd)
         check_nonnegative("swing_velocity_gain", self.swing_velocity_gain)
+        if not isinstance(self.plan_torso, (bool, np.bool_)):
+            raise ValueError(f"plan_torso must be true or false, got {self.plan_torso!r}")
 
 
 @dataclass(frozen=True)

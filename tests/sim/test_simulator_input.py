@@ -22,6 +22,22 @@ def test_bad_simulator_arguments():
         load_baseline_gains("skipping")
 
 
+def test_plan_torso_must_be_a_yes_or_no(tmp_path):
+    """A quoted "no" in baseline.yaml is a truthy string: refused, naming the key."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+
+    raw = yaml.safe_load(default_config_path("control", "baseline.yaml").read_text())
+    raw["legs_together"]["balance"]["plan_torso"] = "no"
+    bad = tmp_path / "baseline.yaml"
+    bad.write_text(yaml.safe_dump(raw))
+    with pytest.raises(ValueError, match="plan_torso must be true or false"):
+        load_baseline_gains("legs-together", bad)
+    assert load_baseline_gains("legs-together").balance.plan_torso is True
+    assert load_baseline_gains("normal").balance.plan_torso is False
+
+
 def test_a_failed_step_leaves_the_state_untouched():
     """A diverging step commits nothing: state, clock, bridge and controller state stay."""
     sim = WalkSimulator("normal")
