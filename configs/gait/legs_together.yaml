@@ -18,11 +18,11 @@ lift: 0.05               # m
 lift_peak: 0.4           # the ankle is highest early in the swing (clears the stance foot)
 stance_knee_deg: 0.0
 # the hip is 0.11 a ahead of the feet when they are together (the body vaults past the
-# stance foot while the other is brought beside it): the trailing hip extends ~10 deg at
+# stance foot while the other is brought beside it): the trailing hip extends ~8 deg at
 # the lead landing (hip over the feet: it never extended, the stance knee crouched 25-35)
 hip_lead: 0.11
 # hip height: one bob per footstep (2 harmonics per stride, as in the normal gait), highest
-# over the stance foot, scaled 2x (≈ 6 cm peak to peak: straight stance knee, ~14 deg)
+# over the stance foot, scaled 2x (≈ 3 cm peak to peak: straighter stance knee, ~14 deg)
 hip_harmonics: 2
 bob_scale: 2.0
 # hip forward speed 0.61 m/s ± 20 %, slowest just before the feet come together (top of
