@@ -51,30 +51,26 @@ def uff_eval(t, uff, step_time, out):
         T, s; the left leg runs the table half a stride (T) later.
     out : (6,) array, written
     """
-    n_tab = uff.shape[0]
-    period = 2.0 * step_time
     for leg in range(2):
-        tau = t + leg * step_time
-        s = (tau - period * np.floor(tau / period)) / period * n_tab
-        i = int(np.floor(s))
-        f = s - i
-        i0 = i % n_tab
-        i1 = (i + 1) % n_tab
+        i0, i1, f = _table_index(t + leg * step_time, uff.shape[0], 2.0 * step_time)
         for j in range(3):
             out[3 * leg + j] = (1.0 - f) * uff[i0, j] + f * uff[i1, j]
+
+
+@njit(cache=True, _nrt=False)
+def _table_index(t, n_tab, period):
+    """Rows (i0, i1) and weight f of linear interpolation at time t in a periodic table
+    of n_tab uniform samples over ``period``."""
+    s = (t - period * np.floor(t / period)) / period * n_tab
+    i = int(np.floor(s))
+    return i % n_tab, (i + 1) % n_tab, s - i
 
 
 @njit(cache=True, _nrt=False)
 def torso_ref_eval(t, uff, step_time):
     """The plan's torso pitch and pitch rate (rad, rad/s) at plan time t, from columns 3
     and 4 of the stride table (the torso under inverse dynamics repeats every footstep)."""
-    n_tab = uff.shape[0]
-    period = 2.0 * step_time
-    s = (t - period * np.floor(t / period)) / period * n_tab
-    i = int(np.floor(s))
-    f = s - i
-    i0 = i % n_tab
-    i1 = (i + 1) % n_tab
+    i0, i1, f = _table_index(t, uff.shape[0], 2.0 * step_time)
     return (1.0 - f) * uff[i0, 3] + f * uff[i1, 3], (1.0 - f) * uff[i0, 4] + f * uff[i1, 4]
 
 
