@@ -68,7 +68,7 @@ def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
     criterion still ranks above one that falls, and the search has a slope to climb
     from gains that walk a new plan badly (with the clipped factors every candidate
     scored 0 for a re-optimised legs-together plan and the search went nowhere; graded,
-    it climbed 0 → 0.23 in three rounds: docs/gait.md).
+    an earlier plan climbed 0 → 0.23 in three rounds, the shipped one reached 0.73: docs/gait.md).
     """
     factor = (lambda d: float(np.exp(-3.0 * d))) if graded else (lambda d: max(0.0, 1.0 - d))
     scores = []

@@ -69,7 +69,8 @@ def _table_index(t, n_tab, period):
 @njit(cache=True, _nrt=False)
 def torso_ref_eval(t, uff, step_time):
     """The plan's torso pitch and pitch rate (rad, rad/s) at plan time t, from columns 3
-    and 4 of the stride table (the torso under inverse dynamics repeats every footstep)."""
+    and 4 of the stride table (one footstep of the torso under inverse dynamics, repeated:
+    periodic to the plan's J, it steps by ≈ 0.5° at each footstep for legs-together)."""
     i0, i1, f = _table_index(t, uff.shape[0], 2.0 * step_time)
     return (1.0 - f) * uff[i0, 3] + f * uff[i1, 3], (1.0 - f) * uff[i0, 4] + f * uff[i1, 4]
 

@@ -178,16 +178,19 @@ def step_map():
     return m
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.parametrize("gait", [pytest.param("normal", marks=pytest.mark.xfail(strict=True, reason=(
     "open: for the re-tuned normal baseline (soft, slow heel descent: 0.11-0.16 m/s at the 5 mm "
     "section) the substep-aligned stride map does not contract: from the walked state the residual "
     "is 4e-3 and grows ~1.3x per iteration (0.03 after 80; its Jacobian there has |lambda| 1.33, in "
     "the joint rates), while the walk itself is bounded (20/20 perturbed starts) and the env's map "
-    "(agents.stepmap, the walk's own substep alignment) gives 0.588; see docs/experiments.md"))
-def test_baseline_stride_map_contracts(step_map):
+    "(agents.stepmap, the walk's own substep alignment) gives 0.588; see docs/experiments.md"))),
+    "legs-together"])
+def test_baseline_stride_map_contracts(step_map, gait):
     # cheap: iterating P from the walked state shrinks the residual |P(x) − x| geometrically
+    if gait != "normal":
+        step_map = BaselineStepMap(gait)
     x = step_map.reference_from_walk(8)
-    fp = fixed_point(step_map, x, max_iter=12, tol=0.0)
+    fp = fixed_point(step_map, x, max_iter=22, tol=0.0)  # 1e-3 at ~0.7 per stride
     r = np.array(fp.residuals)
     assert r[0] < 0.1 and r[-1] < 1e-3 * r[0]
     assert decay_rate(r[6:]) < 1.0

@@ -22,12 +22,15 @@ def test_walks_30_steps_at_the_planned_step_length(sim):
 
 
 def test_most_perturbed_starts_complete(sim):
-    """The issue asks 18 of 20 starts; a smaller count here (measured: normal 20/20,
-    legs-together 19/20)."""
+    """The issue asks 18 of 20 starts; a smaller count here (measured: normal 20/20;
+    legs-together 20/20 complete, 19/20 at its step length: seed 8 drops the taps and
+    walks on alternating). A start counts if it walks 30 footsteps at the planned step
+    length (a gait that changed its pattern reads a different one)."""
     done = 0
     for seed in range(6):
         sim.reset(seed=seed, perturb=True)
-        done += sim.run(30)["steps_completed"] >= 30
+        out = sim.run(30)
+        done += out["steps_completed"] >= 30 and abs(out["step_length_mean"] / sim.plan.step_length - 1) < 0.05
     assert done >= 5
 
 
@@ -117,3 +120,26 @@ def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it()
         else:
             assert stance_torque == pytest.approx(g[3, 0] * 0.05 + g[3, 1] * 0.3)
             assert swing_target == pytest.approx(-0.05)
+
+
+def test_the_walk_reads_the_plan_torso_flag_and_table():
+    """With ``plan_torso`` the compiled walk reads the torso columns of the stride table:
+    it walks differently from the upright law, and exactly like it when those columns are
+    zeroed (the plan's torso reference is then upright)."""
+    from dataclasses import replace
+
+    def walked(plan_torso, zero_torso=False):
+        sim = WalkSimulator("legs-together")
+        gains = replace(sim.gains, balance=replace(sim.gains.balance, plan_torso=plan_torso))
+        sim.gains, sim.gain_array = gains, gains.kernel_array(sim.speed)
+        if zero_torso:
+            sim.uff[:, 3:] = 0.0
+        sim.reset()
+        for _ in range(200):  # 0.4 s at the 2-ms control step
+            assert sim.step()
+        return sim.q.copy()
+
+    upright = walked(False)
+    assert np.abs(walked(True) - upright).max() > 1e-4
+    np.testing.assert_array_equal(walked(True, zero_torso=True), upright)
+
