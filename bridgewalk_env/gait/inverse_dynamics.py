@@ -214,21 +214,27 @@ def _template_swings(name: str) -> int | None:
     return len(load_template(name)[0].swings) if name in GAITS else None
 
 
+def _feet_loaded(grf: np.ndarray, weight: float):
+    """(contact-point slice, (n,) bool loaded) per foot, right then left: loaded above the
+    simulator's heel-strike threshold (:data:`~bridgewalk_env.sim.walk.LOAD_FRACTION`)."""
+    from ..sim.walk import LOAD_FRACTION
+
+    for foot in (slice(0, 2), slice(2, 4)):
+        yield foot, grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+
+
 def _swing_count_error(name: str, grf: np.ndarray, weight: float, footsteps: int) -> float:
     """Lift-offs per foot missing or extra over the judged footsteps against the gait's
     template (0 for a plan of no known gait). A foot is loaded above the simulator's
     heel-strike threshold (:data:`~bridgewalk_env.sim.walk.LOAD_FRACTION`); a bounce
     after a landing is an extra lift-off."""
-    from ..sim.walk import LOAD_FRACTION
-
     swings = _template_swings(name)
     if swings is None:
         return 0.0
     expected = swings * footsteps / 2.0
     slack = 0.5 * (footsteps % 2)  # an odd count of footsteps ends mid-stride
     error = 0.0
-    for foot in (slice(0, 2), slice(2, 4)):
-        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+    for _, loaded in _feet_loaded(grf, weight):
         lift_offs = int(np.count_nonzero(loaded[:-1] & ~loaded[1:]))
         error += max(0.0, abs(lift_offs - expected) - slack)
     return error
@@ -253,11 +259,10 @@ def _clearance_deficit(pos: np.ndarray, grf: np.ndarray, weight: float, dt: floa
     """Sum over the swings (unloaded at least ``MIN_SWING_TIME``, begun and ended inside the
     record) of max(0, CLEARANCE_MIN − lowest contact point of the foot over the middle of
     the swing), m. ``pos`` (n, 4, 2) contact point positions, ``grf`` (n − 1, 4, 2)."""
-    from ..sim.walk import LOAD_FRACTION, MIN_SWING_TIME
+    from ..sim.walk import MIN_SWING_TIME
 
     total = 0.0
-    for foot in (slice(0, 2), slice(2, 4)):
-        loaded = grf[:, foot, 1].sum(axis=1) > LOAD_FRACTION * weight
+    for foot, loaded in _feet_loaded(grf, weight):
         edges = np.flatnonzero(np.diff(loaded.astype(np.int8)))  # k: loaded changes after k
         for a, b in zip(edges[:-1], edges[1:]):
             if loaded[a] and not loaded[a + 1] and (b - a) * dt >= MIN_SWING_TIME:  # a swing a+1..b
