@@ -872,10 +872,10 @@ def baseline_floquet(gait: str = "normal", compliance: float | None = None, eps_
     Walks ``n_settle`` strides from the nominal start; on rigid ground then iterates P to
     its fixed point (``max_iter``, ``tol``) — or to a period-k orbit, k <= ``max_period``
     (the previous legs-together plan settled on a 4-stride cycle of the discrete map: its
-    fixed point lay across a substep jump; the current one has a fixed point) — and differentiates P^k there; ``max_modulus`` is then
-    |λ_max(∂P^k/∂x)|^(1/k), per stride. On a bridge of ``compliance`` c it
-    differentiates P at the walked state (no fixed point exists there, see the class
-    notes).
+    fixed point lay across a substep jump; the current one has a fixed point) — and
+    differentiates P^k there; ``max_modulus`` is then |λ_max(∂P^k/∂x)|^(1/k), per stride.
+    On a bridge of ``compliance`` c it differentiates P at the walked state (no fixed
+    point exists there, see the class notes).
 
     Parameters
     ----------

@@ -177,9 +177,10 @@ class CostWeights:
     (``NORMATIVE_DEG``: each joint's smallest and largest angle over the judged
     footsteps; summed over joints; the range of motion of ``joint_limit`` is wider).
     ``torso_range`` (rad⁻¹) on the torso pitch range, squared (eq. 12 has it linear with
-    weight 1: a plan that rocks the torso ±4° walks under inverse dynamics, but the
-    baseline holds the torso upright, which swings the legs 4° off the plan and trips the
-    swing foot). ``clearance`` (m⁻¹) on how far a swinging foot's lowest point dips
+    weight 1: a plan that rocks the torso ±4° walks under inverse dynamics, but a
+    baseline holding the torso upright swings the legs 4° off the plan and trips the
+    swing foot; the legs-together baseline holds the plan's pitch instead,
+    ``BalanceGains.plan_torso``). ``clearance`` (m⁻¹) on how far a swinging foot's lowest point dips
     below ``CLEARANCE_MIN`` over the middle of its swing (summed over the swings; a foot
     skimming the ground at 1 cm lands early at the first error). ``swings``,
     ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the shipped plans

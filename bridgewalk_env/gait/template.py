@@ -191,7 +191,7 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
         if state is not None:  # swinging from x0 to x0 + adv·a
             s0, s1, adv, x0 = state
             u = (t - s0) / (s1 - s0)
-            toe_pitch = tpl.toe_pitch * _rocker_scale(tpl, _stance_before(tpl, s0))
+            toe_pitch = tpl.toe_pitch * _rocker_scale(tpl, _since_landing(tpl, s0))  # the stance before
             p_start = _rocker_ankle(toe, toe_pitch, x0, cfg.ankle_height)
             p_end = _rocker_ankle(heel, tpl.heel_pitch, x0 + adv * a, cfg.ankle_height)
             ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * _smooth(u)
@@ -202,7 +202,7 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
             pitch[i] = toe_pitch + (tpl.heel_pitch - toe_pitch) * _smooth(u)
             continue
         # stance: time since the last landing and until the next lift-off
-        since = min(((t - s1) % 1.0) for (s0, s1, _) in tpl.swings)
+        since = _since_landing(tpl, t)
         until = min(((s0 - t) % 1.0) for (s0, s1, _) in tpl.swings)
         k = _rocker_scale(tpl, since + until)  # a foot that only taps the ground rolls less
         if since < k * tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
@@ -218,9 +218,10 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
     return ankle, pitch
 
 
-def _stance_before(tpl: GaitTemplate, s0: float) -> float:
-    """Stride phase the foot has stood before the swing that starts at ``s0``."""
-    return min(((s0 - s1) % 1.0) for (_, s1, _) in tpl.swings)
+def _since_landing(tpl: GaitTemplate, t: float) -> float:
+    """Stride phase since the foot last landed, at phase t (at a swing start: the stance
+    before that swing)."""
+    return min(((t - s1) % 1.0) for (_, s1, _) in tpl.swings)
 
 
 def _rocker_scale(tpl: GaitTemplate, stance: float) -> float:

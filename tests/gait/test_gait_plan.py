@@ -398,10 +398,10 @@ def test_clearance_deficit_counts_swings_that_skim_the_ground():
 
 def test_new_cost_terms_default_off_and_add_their_squares(body):
     """``swings``, ``normative``, ``torso_range`` and ``clearance`` are 0 by default (the
-    normal plan was optimised without them; legs-together records its weights); set, J grows by exactly the squared term
-    (the torso's pitch range from the plan's simulation, computed here); the normative
-    bands hold the normal plan (0) but not the same plan with its hip angles scaled 1.6x
-    (flexion past 40 deg)."""
+    normal plan was optimised without them; legs-together records its weights); set, J
+    grows by exactly the squared term (the torso's pitch range from the plan's
+    simulation, computed here); the normative bands hold the normal plan (0) but not the
+    same plan with its hip angles scaled 1.6x (flexion past 40 deg)."""
     plan = load_gait("normal")
     j0, t0 = footstep_cost(plan, body, details=True)
     assert all(t0[k] == 0.0 for k in ("swings", "normative", "torso_range", "clearance"))

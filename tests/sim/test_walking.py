@@ -142,4 +142,3 @@ def test_the_walk_reads_the_plan_torso_flag_and_table():
     upright = walked(False)
     assert np.abs(walked(True) - upright).max() > 1e-4
     np.testing.assert_array_equal(walked(True, zero_torso=True), upright)
-
