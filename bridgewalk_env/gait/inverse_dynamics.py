@@ -25,7 +25,7 @@ from .load import plan_load_measures
 from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
-           "standing_height", "SUPPORT_MIN"]
+           "standing_height", "SUPPORT_MIN", "normative_angle_excess"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -192,7 +192,15 @@ class CostWeights:
     from ``gait.normative``: Fukuchi 2018, 0.603 and 0.204 of the stride), ``ripple`` on
     the local maxima beyond two per stance, ``dlf`` on DLF2–DLF4 above ``DLF_MAX`` (0.07),
     ``bob`` (m⁻¹) on the torso's range per footstep outside 3–5 cm, ``bob_bumps`` on its
-    maxima per footstep beyond one. Judge whole strides (``footsteps`` even).
+    maxima per footstep beyond one. ``grf_shape`` (per body weight) on the RMS difference
+    between each complete stance's vertical force over % stance and people's mean
+    (Gutenberg 2021): it holds the M-shape, the peaks, the trough and the ripple at once
+    and, unlike ``ripple``'s count, changes smoothly with the plan. ``angles`` on how far
+    the plan's right-leg joint angles over the stride (0 % = its first planned touchdown,
+    ``GaitPlan.touchdowns[0]``) lie outside people's mean ± 1 SD (Fukuchi 2018), in SDs:
+    the RMS over the stride and the three joints of max(0, |ψ − mean| / SD − 1) (a band of
+    ± 1 SD leaves a margin inside the ± 2 SD band the walk is judged against). Judge
+    whole strides (``footsteps`` even).
     """
 
     c: float = 10.0
@@ -214,6 +222,8 @@ class CostWeights:
     dlf: float = 0.0
     bob: float = 0.0
     bob_bumps: float = 0.0
+    grf_shape: float = 0.0
+    angles: float = 0.0
     footsteps: int = 2
 
     def __post_init__(self) -> None:
@@ -281,7 +291,21 @@ SUPPORT_MIN = 0.3
 FAIL_COST = 1e6  # a diverged or fallen footstep: large and finite, so DE keeps going
 
 
-LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps")
+LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps", "grf_shape", "angles")
+
+
+def normative_angle_excess(plan: GaitPlan) -> float:
+    """RMS over the stride (the normative percentages) and the right leg's three joints of
+    max(0, |ψ − mean| / SD − 1): how far the plan's angles lie outside people's mean ± 1 SD,
+    in SDs (0 % of the stride = ``plan.touchdowns[0]``; Fukuchi 2018 via
+    :func:`bridgewalk_env.gait.normative.load_normative`)."""
+    from .normative import load_normative
+
+    nm = load_normative()
+    t = (plan.touchdowns[0] + nm.cycle_percent / 100.0) * plan.period
+    psi = np.degrees(plan.evaluate(t)[0][:, :3])
+    z = np.maximum(0.0, np.abs(psi - nm.angle_mean) / nm.angle_sd - 1.0)
+    return float(np.sqrt(np.mean(z**2)))
 
 
 def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict) -> dict[str, float]:
@@ -290,8 +314,10 @@ def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict
         return dict.fromkeys(LOAD_TERMS, 0.0)
     from .normative import load_normative
 
-    m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, weights.footsteps)
-    timing = load_normative().timing
+    nm = load_normative()
+    m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, weights.footsteps,
+                           reference=(nm.stance_percent, nm.force_mean))
+    timing = nm.timing
     return {
         "stance": (weights.stance * (m["stance_fraction"] - timing["stance_fraction"]["mean"])) ** 2,
         "double_support": (weights.double_support
@@ -300,6 +326,8 @@ def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict
         "dlf": (weights.dlf * m["dlf_excess"]) ** 2,
         "bob": (weights.bob * m["bob_deviation"]) ** 2,
         "bob_bumps": (weights.bob_bumps * m["extra_bumps"]) ** 2,
+        "grf_shape": (weights.grf_shape * m["force_deviation"]) ** 2,
+        "angles": (weights.angles * normative_angle_excess(plan)) ** 2 if weights.angles > 0 else 0.0,
     }
 
 

@@ -293,7 +293,7 @@ BOB_RANGE = (0.03, 0.05)
 
 
 def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footsteps: int,
-                       mean_window: float = 0.01) -> dict[str, float]:
+                       mean_window: float = 0.01, reference=None) -> dict[str, float]:
     """The load of a walked plan over its judged footsteps, for the gait cost.
 
     Over whole footsteps from the start (``footsteps`` × ``step_time``), on ``mean_window``
@@ -309,7 +309,11 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
       f_p = 1 / ``step_time``;
     - ``bob_deviation``: the torso's height range over each footstep outside ``BOB_RANGE``
       (m), the mean over the footsteps;
-    - ``extra_bumps``: local maxima of the torso height per footstep beyond one.
+    - ``extra_bumps``: local maxima of the torso height per footstep beyond one;
+    - ``force_deviation``: with ``reference``, the RMS over % stance of each complete
+      stance's vertical force minus the reference profile (BW), the mean over the complete
+      stances (1.0, a whole body weight, when none is complete: the plan never lifts a foot
+      and lands it again inside the window); NaN without ``reference``.
 
     Parameters
     ----------
@@ -322,6 +326,11 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
         N.
     step_time, footsteps
         The plan's footstep duration (s) and how many are judged.
+    mean_window : float
+        s.
+    reference : (percent (m,), force (m,)), optional
+        A person's vertical force of one foot over % stance, BW (e.g. the Gutenberg mean of
+        :func:`bridgewalk_env.gait.normative.load_normative`).
     """
     t, q, g = (np.asarray(a, dtype=float) for a in (t, q, grf_points))
     dt = t[1] - t[0]
@@ -330,11 +339,16 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     feet = g[:n].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy)
     feet = feet.reshape(-1, w, 2, 2).mean(axis=1)
     loaded = feet_loaded(feet, weight)
-    extra = 0
+    extra, deviations = 0, []
     for f in (0, 1):
         for a, b in _runs(loaded[:, f]):
             if a > 0 and b < loaded.shape[0]:
-                extra += max(0, force_shape(feet[a:b, f, 1] / weight)["n_maxima"] - 2)
+                fy = feet[a:b, f, 1] / weight
+                extra += max(0, force_shape(fy)["n_maxima"] - 2)
+                if reference is not None:
+                    pct, ref = (np.asarray(v, dtype=float) for v in reference)
+                    walked = np.interp(pct, np.linspace(0.0, 100.0, fy.size), fy)
+                    deviations.append(float(np.sqrt(np.mean((walked - ref) ** 2))))
     tm = t[:n:w]
     fit = fit_harmonics(tm, feet[:, :, 1].sum(axis=1), 1.0 / step_time, 5, weight=weight)
     dlf_excess = float(sum(max(0.0, a - DLF_MAX) for a in fit.alpha[1:4]))
@@ -348,4 +362,5 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
         bumps += max(0, pk.size - 1)
     return {"stance_fraction": float(loaded.mean()), "double_support": float(np.mean(loaded[:, 0] & loaded[:, 1])),
             "extra_maxima": float(extra), "dlf_excess": dlf_excess, "bob_deviation": float(np.mean(devs)),
-            "extra_bumps": float(bumps) / footsteps}
+            "extra_bumps": float(bumps) / footsteps,
+            "force_deviation": (float(np.mean(deviations)) if deviations else 1.0) if reference is not None else math.nan}

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy import optimize
 
 from bridgewalk_env.gait.load import (band_coverage, force_shape, gait_load, kerr_dlf1, stride_angles,
                                                strides, young_dlf)
@@ -188,7 +189,8 @@ def test_plan_load_measures_of_a_known_walk():
 
 
 def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
-    from bridgewalk_env.gait.inverse_dynamics import LOAD_TERMS, CostWeights, footstep_cost, simulate_plan
+    from bridgewalk_env.gait.inverse_dynamics import (LOAD_TERMS, CostWeights, footstep_cost, normative_angle_excess,
+                                                      simulate_plan)
     from bridgewalk_env.gait.library import load_gait
     from bridgewalk_env.gait.load import plan_load_measures
     from bridgewalk_env.human import HumanBody
@@ -196,13 +198,62 @@ def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
     body, plan = HumanBody.default(), load_gait("normal")
     j0, t0 = footstep_cost(plan, body, details=True)
     assert all(t0[k] == 0.0 for k in LOAD_TERMS)
-    w = CostWeights(stance=2.0, double_support=3.0, ripple=0.5, dlf=4.0, bob=50.0, bob_bumps=1.5)
+    w = CostWeights(stance=2.0, double_support=3.0, ripple=0.5, dlf=4.0, bob=50.0, bob_bumps=1.5, grf_shape=2.5,
+                    angles=0.7)
     j1, t1 = footstep_cost(plan, body, w, details=True)
     sim = simulate_plan(plan, body, 2.0)
-    m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, 2)
-    timing = load_normative().timing
+    nm = load_normative()
+    m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, 2,
+                           reference=(nm.stance_percent, nm.force_mean))
+    timing = nm.timing
+    assert t1["grf_shape"] == pytest.approx((2.5 * m["force_deviation"]) ** 2)
+    assert t1["angles"] == pytest.approx((0.7 * normative_angle_excess(plan)) ** 2)
+    assert t1["grf_shape"] > 0 and t1["angles"] > 0
     assert t1["stance"] == pytest.approx((2.0 * (m["stance_fraction"] - timing["stance_fraction"]["mean"])) ** 2)
     assert t1["ripple"] == pytest.approx((0.5 * m["extra_maxima"]) ** 2)
     assert t1["dlf"] == pytest.approx((4.0 * m["dlf_excess"]) ** 2)
     assert j1 == pytest.approx(j0 + sum(t1[k] for k in LOAD_TERMS))
     assert j1 > j0  # today's plan hops: it pays for it
+
+
+def test_force_deviation_is_the_rms_against_a_reference_profile():
+    from bridgewalk_env.gait.load import plan_load_measures
+
+    t, q, g = _points_record(stance=0.62, n_strides=3)
+    shape = lambda u: np.sin(np.pi * u) * (0.75 + 0.45 * np.sin(2 * np.pi * u) ** 2)  # noqa: E731
+    pct = np.linspace(0.0, 100.0, 51)
+    assert np.isnan(plan_load_measures(t, q, g, W, 0.55, 6)["force_deviation"])
+    # the walk's own shape: the measured stance is the part above 5 % BW, u in [u0, 1 - u0],
+    # stretched over 0-100 %; the expected RMS is that of the stretch (10-ms samples: ±0.01)
+    u0 = optimize.brentq(lambda u: shape(u) - 0.05, 0.0, 0.2)
+    stretched = shape(u0 + (1.0 - 2.0 * u0) * pct / 100.0)
+    same = plan_load_measures(t, q, g, W, 0.55, 6, reference=(pct, shape(pct / 100.0)))
+    expect = np.sqrt(np.mean((stretched - shape(pct / 100.0)) ** 2))
+    assert same["force_deviation"] == pytest.approx(expect, abs=0.01)
+    exact = plan_load_measures(t, q, g, W, 0.55, 6, reference=(pct, stretched))
+    assert exact["force_deviation"] < 0.01
+    # a reference 0.2 BW higher everywhere: RMS 0.2 BW
+    up = plan_load_measures(t, q, g, W, 0.55, 6, reference=(pct, stretched + 0.2))
+    assert up["force_deviation"] == pytest.approx(0.2, abs=0.01)
+    # no complete stance inside the window: a whole body weight
+    flat = np.zeros_like(g)
+    flat[:, :, 1] = 0.25 * W
+    assert plan_load_measures(t, q, flat, W, 0.55, 6, reference=(pct, shape(pct / 100.0)))["force_deviation"] == 1.0
+
+
+def test_normative_angle_excess_is_zero_inside_one_sd_and_counts_sds_outside():
+    from bridgewalk_env.gait.inverse_dynamics import normative_angle_excess
+    from bridgewalk_env.gait.spline import GaitPlan
+    from bridgewalk_env.gait.template import fit_supporting_points
+
+    n = load_normative()
+    tau = n.cycle_percent[:-1] / 100.0
+
+    def plan(shift_sd, touchdown=0.0):
+        psi = np.radians(n.angle_mean + shift_sd * n.angle_sd)[:-1]
+        pts = fit_supporting_points((tau + touchdown) % 1.0, psi, 25, 1.1)
+        return GaitPlan("x", 0.55, np.arange(25) / 25, pts, np.zeros(5), 0.55, (touchdown,))
+
+    assert normative_angle_excess(plan(0.0)) < 0.05  # the mean itself (spline fit error only)
+    assert normative_angle_excess(plan(0.0, touchdown=0.3)) < 0.05  # 0 % follows the touchdown
+    assert normative_angle_excess(plan(3.0)) == pytest.approx(2.0, abs=0.1)  # 3 SD out: 2 beyond the band
