@@ -114,6 +114,25 @@ def test_gait_optimize_continues_from_the_shipped_gait(capsys, tmp_path):
     assert np.degrees(moved).max() <= 6.0 + 1e-9
 
 
+def test_gait_optimize_starts_from_a_previous_round(capsys, tmp_path):
+    """--start FILE centres the box on that file's plan and keeps its record as a previous
+    round; a file of another gait is refused before any work."""
+    from bridgewalk_env.gait.library import load_gait
+
+    first, second = tmp_path / "r1.json", tmp_path / "r2.json"
+    args = ("--maxiter", "1", "--popsize", "2", "--workers", "1", "--joint-range", "0.5")
+    assert run(capsys, "gait", "optimize", "--gait", "normal", "--continue", *args, "--out", str(first))[0] == 0
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", "--start", str(first), *args,
+                       "--out", str(second))
+    assert code == 0, err
+    r1, r2 = load_gait(first), load_gait(second)
+    assert np.degrees(np.abs(r2.points - r1.points)).max() <= 0.5 + 1e-9
+    assert len(r2.meta["optimisation"]["previous_rounds"]) == len(r1.meta["optimisation"]["previous_rounds"]) + 1
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "legs-together", "--start", str(first), *args,
+                       "--out", str(tmp_path / "r3.json"))
+    assert code == 2 and "'normal' gait" in err and not (tmp_path / "r3.json").exists()
+
+
 def test_gait_optimize_takes_cost_weights(capsys, tmp_path):
     """--weight KEY=VALUE reaches the footstep cost and its record; a bad key lists the keys."""
     target = tmp_path / "g.json"

@@ -24,8 +24,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     _de_arguments(p, maxiter=80, popsize=8, seed=1, workers=-1, per="parameter")
     p.add_argument("--joint-range", type=float, default=6.0,
                    help="half-width of the search box around each supporting point, deg (default 6)")
-    p.add_argument("--continue", dest="resume", action="store_true",
-                   help="start from the shipped gait file (box centred on it) instead of the template")
+    first = p.add_mutually_exclusive_group()
+    first.add_argument("--continue", dest="resume", action="store_true",
+                       help="start from the shipped gait file (box centred on it) instead of the template")
+    first.add_argument("--start", metavar="JSON",
+                       help="start from this gait file (a previous round's --out; box centred on it)")
     p.add_argument("--weight", action="append", default=[], metavar="KEY=VALUE",
                    help="a footstep-cost weight other than its default (CostWeights; repeatable)")
     p.add_argument("--out", metavar="JSON", help="write the gait file here (default: print the record only)")
@@ -55,8 +58,10 @@ def _optimize(args: argparse.Namespace) -> int:
     settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range)
     weights = _cost_weights(args.weight)
     start = previous = None
-    if args.resume:
-        start = load_gait(args.gait)
+    if args.resume or args.start:
+        start = load_gait(Path(args.start) if args.start else args.gait)
+        if start.name != args.gait:
+            raise ValueError(f"--start {args.start} is a {start.name!r} gait, not --gait {args.gait!r}")
         previous = start.meta.get("optimisation", {})
     plan, record = optimize_gait(args.gait, settings=settings, weights=weights, workers=args.workers, start=start,
                                  previous=previous)
