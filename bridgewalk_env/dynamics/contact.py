@@ -9,6 +9,14 @@ velocities relative to the surface under it (rigid ground, or the moving deck):
   linear law R_x = -g μ |R_y| ẋ_rel (eq. 6) below, with g = 1/v0 so the two agree at
   the switch (continuous, monotone in ẋ_rel).
 
+**Hunt–Crossley option** (``ContactParameters.hunt_crossley`` = c_hc, s/m; 0 by default):
+the damper becomes b + c_hc·k·|y_rel|, so R_y = k|y_rel|(1 − c_hc ẏ_rel) − b ẏ_rel
+(Hunt & Crossley 1975; gait2d's law, Ackermann & van den Bogert 2010, with a linear
+spring). With b = 0 its damping vanishes at first touch, so a landing foot feels no
+force jump, and the no-pull clamp still holds. It is the same clipped-linear damper
+with a coefficient that depends on the (explicit) penetration, so the implicit step
+treats it unchanged.
+
 Both velocity-dependent pieces are instances of one monotone law,
 :func:`clipped_linear` (f = clip(c − d·s, lo, hi)), which the integrator treats
 implicitly through its convex potential :func:`clipped_linear_potential`;
@@ -113,8 +121,8 @@ def friction_force(normal, s, mu, v0):
 
 
 @njit(cache=True)
-def contact_force(y_rel, ydot_rel, xdot_rel, k, b, mu, v0):
-    """The paper's contact law for one point: (R_x, R_y), N.
+def contact_force(y_rel, ydot_rel, xdot_rel, k, b, mu, v0, hc=0.0):
+    """The contact law for one point: (R_x, R_y), N (the paper's with ``hc`` = 0).
 
     Parameters
     ----------
@@ -124,11 +132,13 @@ def contact_force(y_rel, ydot_rel, xdot_rel, k, b, mu, v0):
         Velocity relative to the surface, m/s.
     k, b, mu, v0 : float
         Stiffness N/m, damping N·s/m, friction coefficient, slip velocity m/s.
+    hc : float
+        Hunt–Crossley coefficient, s/m: the damping is b + hc·k·|y_rel| (0: eq. 4).
     """
     if y_rel >= 0.0:
         return 0.0, 0.0
     spring = -k * y_rel
-    fd, _ = damper_force(spring, ydot_rel, b)
+    fd, _ = damper_force(spring, ydot_rel, b + hc * spring)
     ry = spring + fd
     rx, _ = friction_force(ry, xdot_rel, mu, v0)
     return rx, ry
@@ -153,6 +163,6 @@ def contact_forces(y_rel, ydot_rel, xdot_rel, params) -> np.ndarray:
     out = np.empty(y.shape + (2,))
     for i in np.ndindex(y.shape):
         out[i] = contact_force(
-            y[i], yd[i], xd[i], params.stiffness, params.damping, params.friction, params.slip_velocity
-        )
+            y[i], yd[i], xd[i], params.stiffness, params.damping, params.friction, params.slip_velocity,
+            params.hunt_crossley)
     return out

@@ -115,7 +115,8 @@ def _set_rows(q, qd, ctrl, surface, m, w):
         pen = surface[c, 0] - w.cpos[c, 1]
         if pen > 0.0:
             spring = m.k * pen
-            fd, _ = damper_force(spring, w.cvel[c, 1] - surface[c, 2], m.b)
+            b = m.b + m.hc * spring  # Hunt-Crossley: damping grows with the spring force
+            fd, _ = damper_force(spring, w.cvel[c, 1] - surface[c, 2], b)
             limit = m.mu * (spring + fd)
             w.row_on[rf] = 1
             w.row_par[rf, 0] = -surface[c, 1]
@@ -126,7 +127,7 @@ def _set_rows(q, qd, ctrl, surface, m, w):
             w.row_on[rn] = 1
             w.row_par[rn, 0] = -surface[c, 2]
             w.row_par[rn, 1] = 0.0
-            w.row_par[rn, 2] = m.b
+            w.row_par[rn, 2] = b
             w.row_par[rn, 3] = -spring
             w.row_par[rn, 4] = np.inf
         else:

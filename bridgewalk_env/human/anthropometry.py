@@ -65,6 +65,11 @@ class FootGeometry:
             check_range(name, getattr(self, name), 0.0, 0.5, low_open=True)
 
 
+#: largest Hunt–Crossley coefficient accepted, s/m (gait2d uses 0.85; 10 damps a 1-cm
+#: penetration's spring force at 0.1 m/s as much again)
+HUNT_CROSSLEY_MAX = 10.0
+
+
 @dataclass(frozen=True)
 class ContactParameters:
     """Foot-ground contact per contact point (paper eqs. 4-6).
@@ -80,18 +85,23 @@ class ContactParameters:
     slip_velocity : float
         v0, m/s (> 0): below it the linear law of eq. 6 holds with gain g = 1/v0,
         which makes the friction force continuous at the switch.
+    hunt_crossley : float
+        c_hc, s/m, in [0, 10]: a Hunt–Crossley damping c_hc × spring force on top of
+        ``damping`` (:mod:`bridgewalk_env.dynamics.contact`); 0 is the paper's linear law.
     """
 
     stiffness: float
     damping: float
     friction: float
     slip_velocity: float
+    hunt_crossley: float = 0.0
 
     def __post_init__(self) -> None:
         check_positive("contact.stiffness", self.stiffness)
         check_range("contact.damping", self.damping, 0.0, float("inf"))
         check_range("contact.friction", self.friction, 0.0, float("inf"))
         check_positive("contact.slip_velocity", self.slip_velocity)
+        check_range("contact.hunt_crossley", self.hunt_crossley, 0.0, HUNT_CROSSLEY_MAX)
 
     @property
     def gain(self) -> float:

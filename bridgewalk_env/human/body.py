@@ -130,7 +130,7 @@ class HumanBody:
         cols, n_cols = K.dependent_columns(anc)
         return K.BodyModel(parent, anc, pp, cp, mass, inertia, cbody, clocal, float(cfg.gravity),
                            float(c.stiffness), float(c.damping), float(c.friction), float(c.slip_velocity),
-                           cols, n_cols)
+                           float(c.hunt_crossley), cols, n_cols)
 
     @property
     def total_mass(self) -> float:
@@ -182,6 +182,7 @@ class HumanBody:
                 "damping": self.config.contact.damping,
                 "friction": self.config.contact.friction,
                 "slip_velocity": self.config.contact.slip_velocity,
+                "hunt_crossley": self.config.contact.hunt_crossley,
             },
         }
 

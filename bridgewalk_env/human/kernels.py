@@ -54,6 +54,7 @@ class BodyModel(NamedTuple):
     b: float  # contact damping, N s/m
     mu: float  # friction coefficient
     v0: float  # slip velocity of the linear friction zone, m/s
+    hc: float  # Hunt-Crossley coefficient, s/m: damping hc x spring force on top of b (0: the paper's law)
     cols: np.ndarray  # (7, 9) int64: the columns of q that move body b (x2, y2, φ2, ancestors' ψ), padded
     n_cols: np.ndarray  # (7,) int64: how many of them
 

@@ -50,6 +50,8 @@ contact:
   friction: 1.0           # Coulomb mu in eq. 5 (Ackermann & van den Bogert 2010; gait2d)
   slip_velocity: 0.01     # m/s, v0: edge of the linear zone of eq. 6, g = 1/v0 keeps R_x
                           # continuous (Ackermann & van den Bogert 2010 / gait2d v0)
+  hunt_crossley: 0.0      # s/m, c_hc: extra damping c_hc x spring force (Hunt & Crossley 1975;
+                          # gait2d: 0.85 s/m); 0 = the paper's linear law (dynamics/contact.py)
 
 # Sagittal range of motion, degrees, in the model's signs (hip flexion +, knee flexion -,
 # ankle dorsiflexion +): normal active ROM of adult men, Roaas & Andersson 1982,

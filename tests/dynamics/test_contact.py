@@ -9,6 +9,7 @@ from bridgewalk_env.dynamics.contact import (
     contact_force,
     contact_forces,
 )
+from bridgewalk_env.human.anthropometry import ContactParameters
 
 K, B, MU, V0 = 1e5, 1e3, 1.0, 0.01
 
@@ -31,9 +32,31 @@ def test_spring_damper_while_penetrating():
 def test_never_pulls():
     rng = np.random.default_rng(0)
     f = contact_forces(rng.uniform(-0.01, 0.01, 2000), rng.uniform(-3, 3, 2000), rng.uniform(-1, 1, 2000),
-                       type("P", (), dict(stiffness=K, damping=B, friction=MU, slip_velocity=V0))())
+                       ContactParameters(K, B, MU, V0))
     assert f[:, 1].min() >= 0.0
     assert law(-0.001, 5.0, 0.0)[1] == 0.0  # separating fast: the damper would pull, clamped
+    hc = contact_forces(rng.uniform(-0.01, 0.01, 2000), rng.uniform(-3, 3, 2000), rng.uniform(-1, 1, 2000),
+                        ContactParameters(K, 0.0, MU, V0, hunt_crossley=0.85))
+    assert hc[:, 1].min() >= 0.0
+
+
+def test_hunt_crossley_damping_grows_with_penetration_and_starts_at_zero():
+    """R_y = k d (1 − c ẏ) − b ẏ (Hunt & Crossley 1975) below the no-pull clamp."""
+    c = 0.85
+    for d, yd in ((0.002, -0.1), (0.01, -0.3), (0.005, 0.2)):
+        ry = contact_force(-d, yd, 0.0, K, B, MU, V0, c)[1]
+        assert ry == pytest.approx(K * d * (1.0 - c * yd) - B * yd)
+    # with b = 0 a landing point feels no jump: the force -> 0 as the penetration -> 0 at any speed
+    assert contact_force(-1e-9, -2.0, 0.0, K, 0.0, MU, V0, c)[1] == pytest.approx(K * 1e-9 * (1 + 2 * c))
+    assert contact_force(-1e-9, -2.0, 0.0, K, B, MU, V0, 0.0)[1] == pytest.approx(2.0 * B, rel=1e-6)  # eq. 4: a jump
+    # it never pulls: separating faster than 1/c the force is clamped at 0
+    assert contact_force(-0.004, 1.0 / c + 0.5, 0.0, K, 0.0, MU, V0, c)[1] == 0.0
+
+
+def test_contact_parameters_refuse_a_bad_hunt_crossley_coefficient():
+    for bad in (-0.1, 11.0, float("nan")):
+        with pytest.raises(ValueError, match="contact.hunt_crossley"):
+            ContactParameters(K, B, MU, V0, hunt_crossley=bad)
 
 
 def test_coulomb_friction_opposes_slip():

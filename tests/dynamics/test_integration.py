@@ -56,8 +56,20 @@ def test_standing_settles_to_body_weight(body):
     assert sim.grf[:, 1].sum() == pytest.approx(body.weight, rel=1e-3)
 
 
-def test_contact_impulse_equals_momentum_change(body):
+def hunt_crossley_body(body):
+    """The body on heel pads with Hunt–Crossley damping only (b = 0, c = 0.85 s/m: gait2d)."""
+    import dataclasses
+
+    from bridgewalk_env.human import HumanBody
+
+    contact = dataclasses.replace(body.config.contact, damping=0.0, hunt_crossley=0.85)
+    return HumanBody(dataclasses.replace(body.config, contact=contact))
+
+
+@pytest.mark.parametrize("law", ["paper", "hunt_crossley"])
+def test_contact_impulse_equals_momentum_change(body, law):
     """The reported contact forces are what the body received: ∫ΣF dt = m Δv_COM + W Δt ŷ."""
+    body = hunt_crossley_body(body) if law == "hunt_crossley" else body
     sim = BodySimulator(body)
     q = body.standing_q(penetration=-0.01)  # dropped from 1 cm
     q[3], q[6] = 0.2, -0.2  # feet apart: the landing rocks and slides a little
@@ -70,6 +82,31 @@ def test_contact_impulse_equals_momentum_change(body):
         # D conserves momentum exactly (positions frozen); RK4 to its truncation error
         np.testing.assert_allclose(impulse, body.total_mass * (v1 - v0) + [0.0, body.weight * 0.1],
                                    rtol=1e-4)
+
+
+def test_hunt_crossley_landing_has_no_force_jump(body):
+    """Dropped from 1 cm: on the paper's law the first loaded substep already carries b·v of
+    damping force; on the Hunt–Crossley law (b = 0) the force starts from ≈ 0 and rises
+    with the penetration. Both settle to body weight."""
+    first = {}
+    for law, b in (("paper", body), ("hunt_crossley", hunt_crossley_body(body))):
+        sim = BodySimulator(b)
+        sim.reset(b.standing_q(penetration=-0.01))
+        forces = []
+        for _ in range(200):
+            sim.run(1, kp=STAND_KP, kd=STAND_KD)
+            forces.append(sim.grf[:, 1].sum())
+        k = next(i for i, f in enumerate(forces) if f > 0.0)  # touches within this substep (spring of E only)
+        first[law] = forces[k + 1]  # the first whole substep in contact
+        sim.run(4000, kp=STAND_KP, kd=STAND_KD)
+        sim.run(1000, kp=STAND_KP, kd=STAND_KD)  # the mean over the last second
+        assert sim.grf[:, 1].sum() == pytest.approx(b.weight, rel=1e-3)
+    v = np.sqrt(2 * 9.81 * 0.01)  # landing speed, m/s
+    b4 = 4 * body.config.contact.damping  # four points land at once
+    m = body.total_mass
+    # implicit damper on the whole body: F = b v / (1 + b h / m)
+    assert first["paper"] == pytest.approx(b4 * v / (1 + b4 * DEFAULT_DT / m), rel=0.1)
+    assert first["hunt_crossley"] < 0.1 * first["paper"]
 
 
 def test_only_relative_motion_matters(body):
