@@ -41,17 +41,19 @@ foot:
 
 # Foot-ground contact, per contact point (heel and toe of each foot): paper eqs. 4-6.
 contact:
-  stiffness: 1.0e5        # N/m, k in eq. 4. Geyer & Herr 2010 use ~78.5 kN/m per foot
-                          # (BW / 0.01 m); two points per foot -> 3.7 mm under full body weight
-  damping: 3000.0         # N s/m, b in eq. 4: damping ratio ~0.8 of the body on one foot's
-                          # two points (~1.1 on four). Heel pad and shoe are strongly damped;
-                          # at b = 1000 the body rang on its contacts at ~8 Hz and the planned
-                          # gait hopped (stance force 0 -> 2.3 BW within 50 ms).
+  stiffness: 4.0e4        # N/m, k in eq. 4, per point: 80 kN/m per foot (two points), Geyer & Herr
+                          # 2010's ~78.5 kN/m per foot (BW / 0.01 m): 9 mm under body weight on one
+                          # foot, heel pad and shoe. At 1e5 (3.7 mm) the load sharing of double
+                          # support hung on millimetres of leg geometry and the plan hopped
+  damping: 0.0            # N s/m, b in eq. 4: none; the damping is Hunt-Crossley's (below), so a
+                          # landing heel feels no force jump (b v at first touch: the paper's
+                          # b = 3000 gave ~4.7 kN in the first millisecond of a 1-cm drop)
   friction: 1.0           # Coulomb mu in eq. 5 (Ackermann & van den Bogert 2010; gait2d)
   slip_velocity: 0.01     # m/s, v0: edge of the linear zone of eq. 6, g = 1/v0 keeps R_x
                           # continuous (Ackermann & van den Bogert 2010 / gait2d v0)
-  hunt_crossley: 0.0      # s/m, c_hc: extra damping c_hc x spring force (Hunt & Crossley 1975;
-                          # gait2d: 0.85 s/m); 0 = the paper's linear law (dynamics/contact.py)
+  hunt_crossley: 0.85     # s/m, c_hc: damping c_hc x spring force (Hunt & Crossley 1975), gait2d's
+                          # value (Ackermann & van den Bogert 2010); 0 with damping > 0 = the
+                          # paper's linear law, still available (dynamics/contact.py)
 
 # Sagittal range of motion, degrees, in the model's signs (hip flexion +, knee flexion -,
 # ankle dorsiflexion +): normal active ROM of adult men, Roaas & Andersson 1982,
