@@ -5,7 +5,8 @@ that ended it; the last observation goes to ``info["terminal_observation"]`` and
 limit is flagged by ``info["TimeLimit.truncated"]``), while Gymnasium's vector envs reset
 on the *next* step. :class:`BridgeWalkVecEnv` adapts
 :class:`bridgewalk_env.envs.vector.BridgeWalkVectorEnv` — all walkers in one compiled
-call — to SB3's convention. Per-env reset options (``set_options``) are honoured, so an
+call — to SB3's convention (a Dict observation, ``observation="dict"``, as SB3's dict of
+arrays). Per-env reset options (``set_options``) are honoured, so an
 evaluation can put every env on its own bridge compliance in one batch.
 """
 
@@ -98,12 +99,12 @@ class BridgeWalkVecEnv(VecEnv):
         for i in range(n):
             info = _env_info(infos, i)
             if dones[i]:
-                info["terminal_observation"] = obs[i].copy()
+                info["terminal_observation"] = self.venv.observation_format.row(obs, i)
                 info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
             out.append(info)
         if dones.any():
             obs = self._reset_envs(dones)
-        return obs.copy(), rewards.astype(np.float32), dones, out
+        return obs, rewards.astype(np.float32), dones, out  # obs: new arrays from the vector env
 
     # ------------------------------------------------------------------ the rest of VecEnv
     def close(self) -> None:

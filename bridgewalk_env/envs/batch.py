@@ -20,7 +20,7 @@ from ..sim.simulator import WalkSimulator
 from . import vector_kernel as VK
 from .config import EnvConfig
 
-__all__ = ["WalkerBatch", "draw_episode", "OBS_NAMES", "PRIVILEGED_NAMES",
+__all__ = ["WalkerBatch", "draw_episode", "full_torque_law", "OBS_NAMES", "PRIVILEGED_NAMES",
            "OBSERVATION_STRUCTURE", "JOINT_NAMES", "RESET_OPTIONS", "observation_layout"]
 
 JOINT_NAMES = ("hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l")
@@ -57,6 +57,37 @@ def observation_layout(privileged: bool) -> tuple[dict[str, int], tuple[tuple[st
 
 assert len(OBS_NAMES) == VK.OBS_BASE == sum(OBSERVATION_STRUCTURE.values())
 assert len(OBS_NAMES) + len(PRIVILEGED_NAMES) == VK.OBS_PRIVILEGED
+
+
+def full_torque_law(uff: np.ndarray, gains: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The walk kernel's controller arrays with the baseline's torque switched off (``residual: false``).
+
+    The kernel's joint torque is u_ff + Kp (ψ_ref − ψ) + Kd (ψ̇_ref − ψ̇) + balance terms
+    + residual, clipped at ±u_max (:func:`bridgewalk_env.sim.walk.walk`). With the
+    feed-forward torques, the joint gains Kp, Kd and the balance gains all zero, what
+    is left is the residual clipped at the torque limits: the action alone. The plan's
+    torso columns of ``uff``, the limits u_max and the planned speed are kept (the plan
+    clock and its phase reset still run, for the phase and tracking observations).
+
+    Parameters
+    ----------
+    uff : (n_tab, 5) array
+        The feed-forward stride table (columns 0-2 torques, N·m; 3-4 torso pitch, rate).
+    gains : (4, 6) array
+        Rows of :data:`bridgewalk_env.control.law.GAIN_ROWS`.
+
+    Returns
+    -------
+    uff, gains : new arrays of the same shapes
+    """
+    uff = np.array(uff, dtype=float)
+    gains = np.array(gains, dtype=float)
+    uff[:, :3] = 0.0
+    gains[0] = 0.0  # kp
+    gains[1] = 0.0  # kd
+    gains[3, :3] = 0.0  # torso kp, kd, swing-hip velocity gain
+    gains[3, 4] = 0.0  # hold the torso upright (0), not at the plan's pitch: no reference torque either
+    return uff, gains
 
 
 def draw_episode(rng: np.random.Generator, config: EnvConfig, options: Mapping[str, Any] | None) -> tuple[float, int]:
@@ -118,13 +149,18 @@ class WalkerBatch:
         self.n_sub = sim.n_sub
         self.speed = sim.speed
         self.torque_limit = sim.gains.torque_limit.per_joint()
-        self.res_limit = np.asarray(config.residual_fraction, dtype=float) * self.torque_limit
+        self.residual = bool(config.residual)
+        if self.residual:
+            self.res_limit = np.asarray(config.residual_fraction, dtype=float) * self.torque_limit
+        else:
+            self.res_limit = self.torque_limit.copy()  # the action is the whole torque, a x limit
         self.start_x = sim.start_x
         self.deck_end = sim.deck_end
         self.success_x = self.deck_end + config.success_margin
         kd = sim.kdata
         n_modes = kd.omega.shape[0]
-        self._shared = (sim.dt, sim.breaks, sim.coefs, sim.plan.step_time, sim.uff, sim.gain_array,
+        uff, gains = (sim.uff, sim.gain_array) if self.residual else full_torque_law(sim.uff, sim.gain_array)
+        self._shared = (sim.dt, sim.breaks, sim.coefs, sim.plan.step_time, uff, gains,
                         sim.touchdowns, kd.deck_x0, kd.deck_dx, kd.deck_phi, sim.body.tree, sim.work)
         self.q = np.zeros((n, 9))
         self.qd = np.zeros((n, 9))

@@ -9,23 +9,13 @@ import numpy as np
 from gymnasium import spaces
 
 from . import vector_kernel as VK
-from .batch import WalkerBatch, draw_episode, observation_layout
+from .batch import WalkerBatch, draw_episode
 from .config import EnvConfig, load_env_config
+from .observation import ObservationFormat, observation_space
 
 __all__ = ["BridgeWalkEnv", "observation_space", "action_space", "step_info", "reset_info"]
 
 _ONE = np.ones(1, dtype=bool)
-
-
-def observation_space(privileged: bool) -> spaces.Box:
-    """The observation Box: ±inf except the phase (sin/cos in [-1, 1]) and the compliance (> 0)."""
-    n = VK.OBS_PRIVILEGED if privileged else VK.OBS_BASE
-    low = np.full(n, -np.inf, dtype=np.float32)
-    high = np.full(n, np.inf, dtype=np.float32)
-    low[17:19], high[17:19] = -1.0, 1.0
-    if privileged:
-        low[43] = 0.0
-    return spaces.Box(low, high, dtype=np.float32)
 
 
 def action_space() -> spaces.Box:
@@ -93,12 +83,26 @@ class BridgeWalkEnv(gym.Env):
 
     ``residual_limit = residual_fraction × torque limit`` (default fraction 0.3).
 
+    With ``residual=False`` (full-torque mode, for non-residual research) the same Box is
+    the **whole joint torque**: ``a_k × torque_limit_k`` (hip 250, knee 250, ankle 200 N·m;
+    ``env.residual_limit`` holds the scale), no baseline torque is added (its feed-forward,
+    PD and balance terms are off; ``residual_fraction`` is unused), so a zero action is zero
+    torque and the walker collapses. The plan clock still runs (with its phase reset), so
+    the phase and tracking-error observations and the tracking reward keep their meaning.
+
     ## Observation Space
 
     ``Box(float32)`` of 39 entries (44 with ``privileged=True``); the blocks are in
     ``env.unwrapped.observation_structure`` and the names in ``observation_names``.
     The torso x position is left out (the task is the same all along the bridge).
     Bounds are ±inf except where stated; normalising is the agent's job (e.g. VecNormalize).
+    ``force_units="body_weight"`` (the default of the suite's new ids) gives the contact
+    forces (31-38) in body weights, N / (m g) with m g = 735.75 N, instead of N
+    (``observation_units`` says which). ``observation="dict"`` returns a ``Dict`` of the
+    blocks of ``observation_structure`` (torso, joint_angles, joint_velocities, phase,
+    angle_error, velocity_error, contact_forces[, bridge]) in that order; their
+    concatenation in that order is the flat vector (``gymnasium.spaces.flatten`` of the
+    Dict gives it, bit for bit).
 
     | Num | Observation            | Min  | Max | Name                 | Unit  |
     |-----|------------------------|------|-----|----------------------|-------|
@@ -180,9 +184,9 @@ class BridgeWalkEnv(gym.Env):
 
     Each reset draws the bridge: ``randomization.parameter`` (compliance c, or first
     frequency f1 in Hz) from ``randomization.distribution`` on [low, high]; default c
-    log-uniform on [1, 1000], i.e. f1 from 10.09 Hz down to 0.32 Hz (f1 ∝ 1/√c): about
-    4 x the baseline's critical compliance (251, ``evaluate.py``: the largest c up to
-    which it completes ≥ 90 % of 20 seeded perturbed crossings).
+    log-uniform on [1, 1000], i.e. f1 from 10.09 Hz down to 0.32 Hz (f1 ∝ 1/√c): several
+    times the baseline's critical compliance (``pretrained/report.json``, by ``evaluate.py``:
+    the largest c up to which it completes ≥ 90 % of 20 seeded perturbed crossings).
     ``reset(options={"compliance": c})`` or ``options={"first_frequency": f}`` fixes it
     (the draw is still made, so the random stream does not shift). The walker starts at
     the plan's initial state (right foot leading, plan clock 0) with the torso ``approach``
@@ -221,6 +225,9 @@ class BridgeWalkEnv(gym.Env):
     | ``render_mode`` | str | None | "rgb_array" or "human" |
     | ``config`` | path, mapping or EnvConfig | ``configs/env/bridgewalk.yaml`` | the whole configuration |
     | ``privileged`` | bool | False | append the bridge block to the observation |
+    | ``force_units`` | str | "newton" | contact forces in ``newton`` or ``body_weight`` |
+    | ``observation`` | str | "flat" | ``flat`` (Box) or ``dict`` (Dict of named blocks) |
+    | ``residual`` | bool | True | False: the action is the whole joint torque (× torque limit) |
     | ``randomization`` | mapping | c log-uniform [1, 1000] | ``parameter``, ``distribution``, ``low``, ``high`` |
     | ``reward`` | mapping | see Rewards | term weights |
     | ``residual_fraction`` | 6 floats | 0.3 each | residual limit / joint-torque limit |
@@ -228,12 +235,15 @@ class BridgeWalkEnv(gym.Env):
     | ``gait``, ``dt``, ``ctrl_dt``, ``approach``, ``success_margin``, ``render`` | | see YAML | |
 
     ``metadata["render_fps"] = 1 / ctrl_dt`` (100). The vector entry point
-    (``gym.make_vec("BridgeWalk-v0", n)``) steps n envs in one compiled call.
+    (``gym.make_vec("BridgeWalk-v0", n)``) steps n envs in one compiled call, with the
+    same options. The other registered ids (``docs/env.md``) are this env with overrides.
 
     ## Version History
 
     - v0: initial version (residual torques on the eq. 13 baseline, per-episode compliance,
-      default c log-uniform on [1, 1000]).
+      default c log-uniform on [1, 1000]). Added later without changing BridgeWalk-v0: the
+      options ``force_units``, ``observation``, ``residual`` and the task suite
+      (BridgeWalkEngineering-v0, -Stress-, -Fixed-, -Privileged-, -LegsTogether-v0).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}
@@ -249,10 +259,11 @@ class BridgeWalkEnv(gym.Env):
         self.metadata = {**type(self).metadata, "render_fps": int(round(fps)) if abs(fps - round(fps)) < 1e-9 else fps}
         self.dt = self.batch.ctrl_dt
         self.action_space = action_space()
-        self.observation_space = observation_space(self.config.privileged)
-        self.observation_structure, names = observation_layout(self.config.privileged)
-        self.observation_names = tuple(n for n, _ in names)
-        self.observation_units = tuple(u for _, u in names)
+        self.observation_format = ObservationFormat(self.config, self.batch.body.weight)
+        self.observation_space = self.observation_format.space
+        self.observation_structure = dict(self.observation_format.structure)
+        self.observation_names = self.observation_format.names
+        self.observation_units = self.observation_format.units
         self.residual_limit = self.batch.res_limit.copy()
         self._terminated = False
         self._renderer = None
@@ -266,7 +277,7 @@ class BridgeWalkEnv(gym.Env):
         self._terminated = False
         if self.render_mode == "human":
             self.render()
-        return self.batch.obs[0].copy(), reset_info(self.batch, 0)
+        return self.observation_format(self.batch.obs[0]), reset_info(self.batch, 0)
 
     def step(self, action):
         if self._terminated:
@@ -278,7 +289,7 @@ class BridgeWalkEnv(gym.Env):
         self._terminated = status != VK.RUNNING
         if self.render_mode == "human":
             self.render()
-        return b.obs[0].copy(), float(b.reward[0]), self._terminated, False, step_info(b, 0)
+        return self.observation_format(b.obs[0]), float(b.reward[0]), self._terminated, False, step_info(b, 0)
 
     def render(self):
         if self.render_mode is None:

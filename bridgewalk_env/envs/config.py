@@ -15,10 +15,14 @@ from ..bridge.compliance import COMPLIANCE_RANGE, first_frequency_range, nominal
 from ..config import (ConfigError, check_nonnegative, check_positive, check_range, config_mapping, from_mapping,
                       to_mapping)
 
-__all__ = ["EnvConfig", "RandomizationConfig", "RewardConfig", "RenderConfig", "load_env_config"]
+__all__ = ["EnvConfig", "RandomizationConfig", "RewardConfig", "RenderConfig", "load_env_config", "FORCE_UNITS",
+           "OBSERVATIONS"]
 
 PARAMETERS = ("compliance", "first_frequency")
 DISTRIBUTIONS = ("log_uniform", "uniform")
+#: allowed values of the observation and action options (docs/env.md, the env docstring)
+FORCE_UNITS = ("newton", "body_weight")
+OBSERVATIONS = ("flat", "dict")
 
 
 @dataclass(frozen=True)
@@ -95,6 +99,13 @@ class EnvConfig:
     success_margin: float = 0.3
     perturb: bool = True
     privileged: bool = False
+    force_units: str = "newton"
+    """Contact forces in the observation: ``newton`` (N) or ``body_weight`` (N / (m g))."""
+    observation: str = "flat"
+    """``flat``: one Box; ``dict``: a Dict of the named blocks of ``observation_structure``."""
+    residual: bool = True
+    """True: the action is a residual on the baseline's torque; False: the whole joint
+    torque (a_k x torque limit_k, no baseline torque)."""
     residual_fraction: tuple[float, ...] = (0.3,) * 6
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
@@ -105,6 +116,9 @@ class EnvConfig:
         check_positive("ctrl_dt", self.ctrl_dt)
         check_nonnegative("approach", self.approach)
         check_nonnegative("success_margin", self.success_margin)
+        for name, allowed in (("force_units", FORCE_UNITS), ("observation", OBSERVATIONS)):
+            if getattr(self, name) not in allowed:
+                raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
         if len(self.residual_fraction) != 6:
             raise ConfigError(f"residual_fraction must have 6 entries, got {len(self.residual_fraction)}")
         for k, f in enumerate(self.residual_fraction):

@@ -7,6 +7,10 @@
 with ``seed + i``), next-step autoreset (an env that ended is reset on the following
 ``step``, which returns its reset observation, reward 0 and no termination), the time
 limit as ``truncated``, and the same batched ``info`` dict with ``_key`` masks.
+The observation and action options (``force_units``, ``observation: dict``,
+``residual: false``) act here exactly as in the single env (the same
+:class:`~.observation.ObservationFormat` and :class:`~.batch.WalkerBatch`); a Dict
+observation is a dict of (num_envs, block) arrays, as ``batch_space`` of the Dict gives.
 """
 
 from __future__ import annotations
@@ -19,9 +23,10 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from . import vector_kernel as VK
-from .batch import WalkerBatch, draw_episode, observation_layout
-from .bridgewalk import action_space, check_action, observation_space
+from .batch import WalkerBatch, draw_episode
+from .bridgewalk import action_space, check_action
 from .config import EnvConfig, load_env_config
+from .observation import ObservationFormat
 
 __all__ = ["BridgeWalkVectorEnv"]
 
@@ -57,11 +62,13 @@ class BridgeWalkVectorEnv(VectorEnv):
         self.max_episode_steps = None if max_episode_steps is None else int(max_episode_steps)
         self.metadata = {**type(self).metadata, "render_fps": 1.0 / self.batch.ctrl_dt}
         self.single_action_space = action_space()
-        self.single_observation_space = observation_space(self.config.privileged)
+        self.observation_format = ObservationFormat(self.config, self.batch.body.weight)
+        self.single_observation_space = self.observation_format.space
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
-        self.observation_structure, names = observation_layout(self.config.privileged)
-        self.observation_names = tuple(n for n, _ in names)
+        self.observation_structure = dict(self.observation_format.structure)
+        self.observation_names = self.observation_format.names
+        self.observation_units = self.observation_format.units
         self.dt = self.batch.ctrl_dt
         self._generators: list[np.random.Generator | None] = [None] * self.num_envs
         self._elapsed = np.zeros(self.num_envs, dtype=np.int64)
@@ -105,7 +112,7 @@ class BridgeWalkVectorEnv(VectorEnv):
         self._autoreset[mask] = False
         self._terminated[mask] = False
         self._truncated[mask] = False
-        return self.batch.obs.copy(), self._infos(mask, np.zeros(n, dtype=bool))
+        return self.observation_format(self.batch.obs), self._infos(mask, np.zeros(n, dtype=bool))
 
     def step(self, actions):
         n = self.num_envs
@@ -129,7 +136,8 @@ class BridgeWalkVectorEnv(VectorEnv):
         self._rewards[:] = np.where(stepping, b.reward, 0.0)
         self._autoreset[:] = self._terminated | self._truncated
         infos = self._infos(resetting, stepping)
-        return b.obs.copy(), self._rewards.copy(), self._terminated.copy(), self._truncated.copy(), infos
+        obs = self.observation_format(b.obs)
+        return obs, self._rewards.copy(), self._terminated.copy(), self._truncated.copy(), infos
 
     def _infos(self, reset: np.ndarray, stepped: np.ndarray) -> dict[str, Any]:
         """The batched info of SyncVectorEnv: a value array and a ``_key`` mask per key."""

@@ -9,6 +9,14 @@ approach: 1.1           # m; rigid approach walked before the deck (2 footsteps 
 success_margin: 0.3     # m; a crossing is complete when the torso COM passes deck_end + this
 perturb: true           # -; seeded start perturbation: joints ±2°, torso velocity ±0.05 m/s (sim/simulator.py)
 privileged: false       # -; append deck displacement/velocity under the feet and the compliance to the observation
+force_units: newton     # newton | body_weight; contact forces in the observation in N, or in body weights
+                        # (N / (m g), 735.75 N for the default 75 kg walker): O(1) beside the angles. The
+                        # suite's new ids (envs/registration.py) use body_weight; BridgeWalk-v0 keeps newton
+observation: flat       # flat | dict; one Box, or a Dict of the named blocks of observation_structure
+                        # (torso, joint_angles, ..., contact_forces[, bridge]) that concatenate to the flat vector
+residual: true          # true: the action is a residual on the baseline torque (x residual_limit);
+                        # false: the whole joint torque, a x torque limit (hip 250, knee 250, ankle 200 N m),
+                        # no baseline torque (residual_fraction unused)
 
 # Residual-torque limit per joint as a fraction of the baseline's joint-torque limit
 # (configs/control/baseline.yaml: hip 250, knee 250, ankle 200 N m) -> 75, 75, 60 N m.

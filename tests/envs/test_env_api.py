@@ -4,7 +4,6 @@ import os
 import re
 import subprocess
 import sys
-import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -17,8 +16,6 @@ from bridgewalk_env.envs.bridgewalk import BridgeWalkEnv
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.config import ConfigError
 
-INF_BOUND_WARNINGS = ("minimum value is -infinity", "maximum value is infinity")
-
 
 @pytest.fixture(scope="module")
 def env():
@@ -27,25 +24,18 @@ def env():
     e.close()
 
 
-def _checked(fn, *args):
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        fn(*args)
-    return [str(w.message) for w in caught if not any(s in str(w.message) for s in INF_BOUND_WARNINGS)]
-
-
-def test_gymnasium_check_env_passes_without_warnings():
+def test_gymnasium_check_env_passes_without_warnings(checker_warnings):
     from gymnasium.utils.env_checker import check_env
 
     e = gym.make("BridgeWalk-v0").unwrapped  # with a spec: the checker also tries the render modes
-    assert _checked(check_env, e) == []
+    assert checker_warnings(check_env, e) == []
 
 
-def test_sb3_check_env_passes_without_warnings():
+def test_sb3_check_env_passes_without_warnings(checker_warnings):
     from stable_baselines3.common.env_checker import check_env
 
     e = BridgeWalkEnv(privileged=True)
-    assert _checked(check_env, e) == []
+    assert checker_warnings(check_env, e) == []
 
 
 def test_registration_is_idempotent_and_has_both_entry_points():
