@@ -33,6 +33,8 @@ import yaml
 from bridgewalk_env.config import ConfigError, default_config_path, load_yaml
 from bridgewalk_env.envs.registration import ENV_ID
 
+from .residual import residual_start
+
 __all__ = ["ALGOS", "TRAINING_KEYS", "load_hyperparams", "apply_overrides", "parse_overrides", "make_vec_env",
            "make_model", "algo_class"]
 
@@ -226,7 +228,8 @@ def _policy_kwargs(pk: Mapping[str, Any] | None) -> dict[str, Any]:
 
 def make_model(algo: str, env, hp: Mapping[str, Any], seed: int, device: str = "cpu",
                tensorboard_log: str | None = None, verbose: int = 0) -> Any:
-    """A new SB3 model of ``algo`` on ``env`` with the residual-friendly start of ``hp``."""
+    """A new SB3 model of ``algo`` on ``env`` with the residual-friendly start of ``hp``
+    (``residual_init: zero``: :func:`agents.residual.residual_start`)."""
     cls = algo_class(algo)
     kwargs = {k: v for k, v in hp.items() if k not in TRAINING_KEYS}
     kwargs["policy_kwargs"] = _policy_kwargs(kwargs.get("policy_kwargs"))
@@ -242,33 +245,7 @@ def make_model(algo: str, env, hp: Mapping[str, Any], seed: int, device: str = "
             kwargs[key] = int(kwargs[key])
     model = cls(env=env, seed=int(seed), device=device, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)
     if hp.get("residual_init", "zero") == "zero":
-        zero_residual_init(model, algo, log_std_init=(hp.get("policy_kwargs") or {}).get("log_std_init"))
+        # the one residual-friendly start (agents.residual); the spread SB3 already built
+        # from policy_kwargs.log_std_init is set to the same value (SAC: its log_std layer)
+        residual_start(model, log_std_init=(hp.get("policy_kwargs") or {}).get("log_std_init"))
     return model
-
-
-def zero_residual_init(model, algo: str, log_std_init: float | None = None) -> None:
-    """Zero the layer that outputs the mean action, so the new policy answers 0 (the baseline).
-
-    PPO: ``action_net`` (the Gaussian's mean); the spread stays ``log_std_init``.
-    SAC: the actor's ``mu`` layer (tanh(0) = 0), and the ``log_std`` layer made constant
-    at ``log_std_init``. TD3: the actor's last linear layer (and its target copy).
-    """
-    import torch
-
-    with torch.no_grad():
-        if algo == "ppo":
-            model.policy.action_net.weight.zero_()
-            model.policy.action_net.bias.zero_()
-        elif algo == "sac":
-            model.actor.mu.weight.zero_()
-            model.actor.mu.bias.zero_()
-            if log_std_init is not None:
-                model.actor.log_std.weight.zero_()
-                model.actor.log_std.bias.fill_(float(log_std_init))
-        elif algo == "td3":
-            last = [m for m in model.actor.mu if isinstance(m, torch.nn.Linear)][-1]
-            last.weight.zero_()
-            last.bias.zero_()
-            model.actor_target.load_state_dict(model.actor.state_dict())
-        else:  # pragma: no cover (algo_class refused it)
-            raise ValueError(algo)
