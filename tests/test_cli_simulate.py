@@ -178,6 +178,61 @@ def test_graded_robustness_ranks_a_stamping_walker_above_a_fall():
     assert graded == pytest.approx(np.exp(-3 * 0.7 / 0.5)) and graded > robustness(falls, (None,), 10, graded=True)
 
 
+def test_the_load_factor_scores_a_person_above_a_hopping_walker():
+    """robustness(load=True) multiplies the nominal walk by the load factor: 1 for a walk
+    inside every band of a person, 1 − Σ deficits (or exp(−3 Σ)) for one that hops."""
+    from types import SimpleNamespace
+
+    from bridgewalk_env.gait.load import gait_load, person_deficits
+    from bridgewalk_env.gait.normative import load_normative
+    from bridgewalk_env.sim.tune import load_factor, robustness
+
+    weight, dt, stride = 700.0, 0.01, 1.1
+
+    def walk(stance):  # each foot carries people's mean profile (Gutenberg), joints follow Fukuchi's means
+        nm = load_normative()
+        raw = lambda u: np.interp(100.0 * u, nm.stance_percent, nm.force_mean)  # noqa: E731
+        scale = 1.0 / (2 * stance * raw(np.linspace(0, 1, 100001)).mean())
+        t = np.arange(0.0, 16 * stride, dt)
+        grf = np.zeros((t.size, 2, 2))
+        for f in (0, 1):
+            ph = ((t - 0.5 * f * stride) % stride) / stride
+            grf[:, f, 1] = np.where(ph < stance, scale * raw(np.minimum(ph / stance, 1.0)) * weight, 0.0)
+        q = np.zeros((t.size, 9))
+        q[:, 1] = 1.0 - 0.02 * np.cos(4 * np.pi * t / stride - np.pi * stance / 0.5 * 2)
+        pct = 100.0 * (t % stride) / stride
+        for f in (0, 1):
+            p = (pct - 50.0 * f) % 100.0
+            for j in range(3):
+                q[:, 3 + 3 * f + j] = np.radians(np.interp(p, nm.cycle_percent, nm.angle_mean[:, j]))
+        return {"t": t, "q": q, "grf": grf}
+
+    class Fake:
+        plan = SimpleNamespace(step_length=0.55, step_time=0.55)
+        body = SimpleNamespace(weight=weight)
+        ctrl_dt, strikes_per_footstep = dt, 1
+
+        def __init__(self, traj):
+            self.traj = traj
+
+        def reset(self, seed=None, perturb=False):
+            pass
+
+        def run(self, n, record=False):
+            return {"steps_completed": n, "step_length_mean": 0.55, "speed": 1.0, "trajectory": self.traj}
+
+    person, hopper = Fake(walk(0.61)), Fake(walk(0.50))
+    assert load_factor(person, person.traj) == 1.0
+    d = sum(person_deficits(gait_load(hopper.traj["t"], hopper.traj["q"], hopper.traj["grf"], weight,
+                                      normative=load_normative())).values())
+    assert d > 1.0 and load_factor(hopper, hopper.traj) == 0.0
+    assert load_factor(hopper, hopper.traj, graded=True) == pytest.approx(np.exp(-3 * d))
+    assert robustness(person, (None,), 10, load=True) == robustness(person, (None,), 10) == 1.0
+    r0 = robustness(hopper, (None,), 10, graded=True)  # its other factors (support: it hops)
+    assert robustness(hopper, (None, 0), 10, graded=True, load=True) == pytest.approx(
+        r0 * 0.5 * (1.0 + np.exp(-3 * d)))  # the factor judges the nominal start only
+
+
 def test_simulate_reports_the_walking_load_and_draws_it_beside_people(capsys, tmp_path):
     """12 footsteps: the JSON has the gait_load block (the measures of gait.load on
     the same walk, after 4 footsteps), the plot the figure against the normative bands."""

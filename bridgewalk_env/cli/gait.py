@@ -39,6 +39,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     t.add_argument("--starts", type=int, default=6, help="perturbed starts besides the nominal one (default 6)")
     t.add_argument("--graded", action="store_true",
                    help="smooth factors in the robustness score (exp(-3 d), never 0; sim/tune.py)")
+    t.add_argument("--load", action="store_true",
+                   help="score the nominal walk's load against a person's too (sim/tune.py load_factor; "
+                        "needs --steps >= 8)")
     t.add_argument("--out", metavar="JSON", required=True, help="write the tuned gains and the record here")
     t.set_defaults(_run=_tune)
 
@@ -104,13 +107,14 @@ def _tune(args: argparse.Namespace) -> int:
     from bridgewalk_env.io import write_json
     from bridgewalk_env.sim.simulator import WalkSimulator
 
-    for name, low in (("maxiter", 1), ("popsize", 2), ("steps", 1), ("starts", 0)):
+    for name, low in (("maxiter", 1), ("popsize", 2), ("steps", 8 if args.load else 1), ("starts", 0)):
         if getattr(args, name) < low:
-            raise ValueError(f"--{name} must be >= {low}, got {getattr(args, name)}")
+            raise ValueError(f"--{name} must be >= {low}{' with --load' if args.load and name == 'steps' else ''}, "
+                             f"got {getattr(args, name)}")
     shipped = load_baseline_gains(args.gait)
     seeds = (None, *range(args.starts))
     x0 = vector_from_gains(shipped)
-    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps, args.graded)
+    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps, args.graded, args.load)
     t0 = time.perf_counter()
 
     def progress(intermediate_result):
@@ -119,10 +123,11 @@ def _tune(args: argparse.Namespace) -> int:
 
     gains, score, info = tune_baseline(args.gait, shipped, x0=x0, seeds=seeds, n_steps=args.steps,
                                        maxiter=args.maxiter, popsize=args.popsize, seed=args.seed,
-                                       workers=args.workers, callback=progress, graded=args.graded)
+                                       workers=args.workers, callback=progress, graded=args.graded, load=args.load)
     record = {"gait": args.gait, "robustness_before": before, "robustness": score,
               "gains": dict(zip(GAIN_NAMES, info["x"])), "gains_full": asdict(gains),
-              "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts", "graded")},
+              "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts", "graded",
+                                                          "load")},
               "nfev": info["nfev"], "wall_time_s": time.perf_counter() - t0}
     write_json(args.out, record)
     print(json.dumps({k: record[k] for k in ("robustness_before", "robustness", "gains", "wall_time_s")}, indent=2))

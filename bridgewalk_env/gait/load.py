@@ -364,3 +364,58 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
             "extra_maxima": float(extra), "dlf_excess": dlf_excess, "bob_deviation": float(np.mean(devs)),
             "extra_bumps": float(bumps) / footsteps,
             "force_deviation": (float(np.mean(deviations)) if deviations else 1.0) if reference is not None else math.nan}
+
+
+#: the load of a person, as issue 15's acceptance states it (normal walking, closed loop,
+#: after the start-up; sources in ``docs/gait.md``): (low, high) per measure of
+#: :class:`GaitLoadReport`. Stance and each double support as fractions of the stride
+#: (Perry & Burnfield 2010, Winter 2009; Fukuchi 2018 0.603 / 0.204); the per-foot M-shape
+#: in BW and % stance (Gutenberg 2021 band); DLF2–4 of the total force; torso bob in m
+#: (Gard, Miff & Kuo 2004); joint-angle coverage of the normative ± 2 SD band.
+PERSON_BANDS: dict[str, tuple[float, float]] = {
+    "stance_fraction": (0.58, 0.64),
+    "double_support": (0.08, 0.14),
+    "peak1": (1.05, 1.30), "peak1_at": (15.0, 35.0),
+    "peak2": (1.05, 1.30), "peak2_at": (65.0, 85.0),
+    "trough": (0.60, 0.85),
+    "n_maxima": (1.0, 2.0),
+    "mean_bw": (0.99, 1.01),
+    "dlf1_vs_kerr": (0.65, 1.35),
+    "dlf2": (0.0, 0.10), "dlf3": (0.0, 0.10), "dlf4": (0.0, 0.10),
+    "bob": (0.03, 0.05),
+    "bob_maxima": (1.0, 1.0),
+    "coverage": (0.90, 1.0),
+}
+
+
+def person_measures(report: GaitLoadReport) -> dict[str, float]:
+    """The measures :data:`PERSON_BANDS` bounds, from a :func:`gait_load` report: means over
+    the strides; each double support (initial and terminal) and each joint's coverage
+    enter separately, as ``double_support_initial`` / ``_terminal`` and ``coverage_<joint>``."""
+    fs, tf = report.force_shape, report.total_force
+    out = {"stance_fraction": report.stance_fraction["mean"],
+           "double_support_initial": report.double_support["initial"]["mean"],
+           "double_support_terminal": report.double_support["terminal"]["mean"]}
+    out.update({k: fs[k]["mean"] for k in ("peak1", "peak1_at", "peak2", "peak2_at", "trough")})
+    out["n_maxima"] = fs["n_maxima"]["max"]
+    out["mean_bw"] = tf["mean_bw"]
+    out["dlf1_vs_kerr"] = tf["dlf"][0] / tf["kerr_dlf1"]
+    out.update({f"dlf{i}": tf["dlf"][i - 1] for i in (2, 3, 4)})
+    out["bob"] = report.torso_bob["range_mean"]
+    out["bob_maxima"] = report.torso_bob["maxima_per_footstep"]
+    out.update({f"coverage_{j}": v for j, v in report.joint_coverage.items()})
+    return out
+
+
+def person_deficits(report: GaitLoadReport) -> dict[str, float]:
+    """How far each measure of :func:`person_measures` lies outside its band of
+    :data:`PERSON_BANDS`, in band widths (0 inside; a band of zero width counts in the
+    measure's own units). All zero: the walk loads the ground like a person."""
+    out = {}
+    for name, value in person_measures(report).items():
+        key = "double_support" if name.startswith("double_support") else (
+            "coverage" if name.startswith("coverage") else name)
+        lo, hi = PERSON_BANDS[key]
+        width = (hi - lo) or 1.0
+        out[name] = float(max(0.0, lo - value, value - hi) / width) if math.isfinite(value) else math.inf
+    return out

@@ -16,7 +16,8 @@ from scipy.optimize import differential_evolution
 
 from ..control.baseline import BalanceGains, BaselineGains, JointGains
 
-__all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "vector_from_gains", "robustness", "tune_baseline"]
+__all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "vector_from_gains", "robustness", "tune_baseline",
+           "load_factor"]
 
 GAIN_NAMES = ("kp_hip", "kp_knee", "kp_ankle", "kd_hip", "kd_knee", "kd_ankle",
               "torso_kp", "torso_kd", "swing_velocity_gain")
@@ -54,7 +55,24 @@ SUPPORT_FULL = 0.25
 SETTLE_TIME = 0.5
 
 
-def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
+def load_factor(sim, trajectory, graded: bool = False) -> float:
+    """1 when the walk loads the ground like a person (every deficit of
+    :func:`bridgewalk_env.gait.load.person_deficits` zero, after the first 4 footsteps),
+    falling with their sum as the other factors do (1 − d, or exp(−3 d) ``graded``); 0 for
+    a record too short to judge."""
+    from ..gait.load import gait_load, person_deficits
+    from ..gait.normative import load_normative
+
+    try:
+        rep = gait_load(trajectory["t"], trajectory["q"], trajectory["grf"], sim.body.weight,
+                        normative=load_normative(), strikes_per_footstep=sim.strikes_per_footstep)
+    except ValueError:
+        return 0.0
+    d = float(sum(person_deficits(rep).values()))
+    return float(np.exp(-3.0 * d)) if graded else max(0.0, 1.0 - d)
+
+
+def robustness(sim, seeds, n_steps: int, graded: bool = False, load: bool = False) -> float:
     """Score in [0, 1]: mean fraction of ``n_steps`` walked over starts (None = nominal),
     times a factor for the footstep length (1 at the plan's, 0 at ±30 % off), one for the
     speed (1 at the plan's, 0 at ±``SPEED_SPAN`` off), one for soft landings (1 while
@@ -69,6 +87,10 @@ def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
     from gains that walk a new plan badly (with the clipped factors every candidate
     scored 0 for a re-optimised legs-together plan and the search went nowhere; graded,
     an earlier plan climbed 0 → 0.23 in three rounds, the shipped one reached 0.73: docs/gait.md).
+
+    With ``load`` the nominal start's walk is also multiplied by :func:`load_factor` (the
+    load of a person: stance, double support, the per-foot M-shape, DLFs, torso bob, joint
+    angles against their bands), so the tuned closed loop keeps the plan's load shape.
     """
     factor = (lambda d: float(np.exp(-3.0 * d))) if graded else (lambda d: max(0.0, 1.0 - d))
     scores = []
@@ -87,13 +109,17 @@ def robustness(sim, seeds, n_steps: int, graded: bool = False) -> float:
             vertical = grf[settle:, :, 1].sum(axis=1) / sim.body.weight
             frac *= factor(max(0.0, float(vertical.max()) - SOFT_LANDING) / SOFT_LANDING_SPAN)
             frac *= factor(1.0 - min(1.0, max(0.0, float(vertical.min())) / SUPPORT_FULL))
+        if load and seed is None:
+            frac *= load_factor(sim, out["trajectory"], graded)
         scores.append(frac)
     return float(np.mean(scores))
 
 
 class _Objective:
-    def __init__(self, gait: str, template: BaselineGains, seeds, n_steps: int, graded: bool = False):
+    def __init__(self, gait: str, template: BaselineGains, seeds, n_steps: int, graded: bool = False,
+                 load: bool = False):
         self.gait, self.template, self.seeds, self.n_steps, self.graded = gait, template, seeds, n_steps, graded
+        self.load = load
         self._sim = None
 
     def __call__(self, x) -> float:
@@ -105,15 +131,15 @@ class _Objective:
         sim = self._sim
         sim.gains = gains
         sim.gain_array = gains.kernel_array(sim.speed)
-        return -robustness(sim, self.seeds, self.n_steps, self.graded)
+        return -robustness(sim, self.seeds, self.n_steps, self.graded, self.load)
 
 
 def tune_baseline(gait: str, template: BaselineGains, x0=None, seeds=(None, 0, 1, 2, 3, 4, 5), n_steps: int = 20,
                   maxiter: int = 15, popsize: int = 6, seed: int = 0, workers: int | Callable = 1,
-                  callback=None, graded: bool = False) -> tuple[BaselineGains, float, dict]:
+                  callback=None, graded: bool = False, load: bool = False) -> tuple[BaselineGains, float, dict]:
     """Differential evolution over ``GAIN_NAMES`` maximising :func:`robustness` (``graded``
-    as there); returns (gains, robustness, scipy result info)."""
-    objective = _Objective(gait, template, tuple(seeds), n_steps, graded)
+    and ``load`` as there); returns (gains, robustness, scipy result info)."""
+    objective = _Objective(gait, template, tuple(seeds), n_steps, graded, load)
     res = differential_evolution(objective, GAIN_BOUNDS, maxiter=maxiter, popsize=popsize, seed=seed, x0=x0,
                                  polish=False, init="latinhypercube", workers=workers,
                                  updating="deferred" if workers != 1 else "immediate", callback=callback, tol=1e-3)

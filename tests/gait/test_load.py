@@ -257,3 +257,23 @@ def test_normative_angle_excess_is_zero_inside_one_sd_and_counts_sds_outside():
     assert normative_angle_excess(plan(0.0)) < 0.05  # the mean itself (spline fit error only)
     assert normative_angle_excess(plan(0.0, touchdown=0.3)) < 0.05  # 0 % follows the touchdown
     assert normative_angle_excess(plan(3.0)) == pytest.approx(2.0, abs=0.1)  # 3 SD out: 2 beyond the band
+
+
+def test_person_deficits_are_zero_inside_the_bands_and_grow_outside():
+    from bridgewalk_env.gait.load import PERSON_BANDS, person_deficits, person_measures
+
+    raw = lambda u: np.sin(np.pi * u) ** 0.6 * (0.8 + 0.45 * np.sin(2 * np.pi * u) ** 2)  # noqa: E731
+    scale = 1.0 / (2 * 0.61 * raw(np.linspace(0.0, 1.0, 100001)).mean())  # two feet carry one body weight
+    m_shape = lambda u: scale * raw(u)  # noqa: E731
+    person = gait_load(*_walk(stance=0.61, bob=0.04, shape=m_shape), W, skip_footsteps=2)
+    d = person_deficits(person)
+    m = person_measures(person)
+    for name in ("stance_fraction", "double_support_initial", "double_support_terminal", "mean_bw", "bob",
+                 "bob_maxima", "n_maxima"):
+        assert d[name] == 0.0, (name, m[name])
+    hop = gait_load(*_walk(stance=0.50, bob=0.02, shape=m_shape), W, skip_footsteps=2)
+    dh, mh = person_deficits(hop), person_measures(hop)
+    lo, hi = PERSON_BANDS["stance_fraction"]
+    assert dh["stance_fraction"] == pytest.approx((lo - mh["stance_fraction"]) / (hi - lo))
+    assert dh["double_support_initial"] == pytest.approx(PERSON_BANDS["double_support"][0] / 0.06)  # none at all
+    assert dh["bob"] == pytest.approx((0.03 - mh["bob"]) / 0.02)
