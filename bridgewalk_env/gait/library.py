@@ -15,7 +15,8 @@ from ..io import write_json
 from . import GAITS
 from .spline import GaitPlan
 
-__all__ = ["GAITS", "check_gait", "GAIT_FORMAT", "GAIT_VERSION", "gait_path", "load_gait", "save_gait"]
+__all__ = ["GAITS", "check_gait", "GAIT_FORMAT", "GAIT_VERSION", "gait_path", "load_gait", "save_gait", "foot_model",
+           "check_foot_model"]
 
 GAIT_FORMAT = "bridgewalk-gait"
 GAIT_VERSION = 1
@@ -68,3 +69,35 @@ def load_gait(name_or_path: str | Path) -> GaitPlan:
         return GaitPlan.from_dict(data["plan"], meta={"file": str(p), "optimisation": data.get("optimisation", {})})
     except (KeyError, TypeError, ValueError) as exc:
         raise ValueError(f"gait file {p} is incomplete or invalid: {exc!r}") from None
+
+
+def foot_model(body) -> dict[str, Any]:
+    """What a plan depends on of the foot: its contact points (fractions of the height,
+    relative to the ankle) and the contact law's parameters (``configs/human``)."""
+    f, c = body.config.foot, body.config.contact
+    return {"ankle_height_fraction": f.ankle_height_fraction, "heel_fraction": f.heel_fraction,
+            "toe_fraction": f.toe_fraction, "stiffness": c.stiffness, "damping": c.damping,
+            "friction": c.friction, "slip_velocity": c.slip_velocity, "hunt_crossley": c.hunt_crossley}
+
+
+def check_foot_model(plan: GaitPlan, body) -> None:
+    """Refuse a plan optimised for another foot (its record's ``foot_model`` differs from
+    ``body``'s): its landings, feed-forward torques and load were made on that foot, and
+    on this one it walks another gait or falls. A plan without a record (built in code)
+    is not checked.
+
+    Raises
+    ------
+    ValueError
+        Naming the gait file, the keys that differ and both values.
+    """
+    made = plan.meta.get("optimisation", {}).get("foot_model")
+    if made is None:
+        return
+    have = foot_model(body)
+    diff = {k: (made.get(k), v) for k, v in have.items() if made.get(k) != v}
+    if diff:
+        where = plan.meta.get("file", plan.name)
+        listed = ", ".join(f"{k} {a!r} (this body: {b!r})" for k, (a, b) in diff.items())
+        raise ValueError(f"gait {where} was optimised for another foot model: {listed}; re-optimise it "
+                         f"(bridgewalk gait optimize) or use the body it was made for")

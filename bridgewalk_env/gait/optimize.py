@@ -20,6 +20,7 @@ from scipy.optimize import differential_evolution
 from .._version import __version__
 from ..human.body import HumanBody
 from .inverse_dynamics import FAIL_COST, CostWeights, footstep_cost, initial_plan, plan_landings
+from .library import foot_model
 from .spline import GaitPlan
 
 __all__ = ["DESettings", "optimize_gait", "parameter_bounds"]
@@ -144,7 +145,7 @@ def optimize_gait(name: str, body: HumanBody | None = None, settings: DESettings
         "settings": _plain(asdict(settings)), "weights": _plain(asdict(weights)),
         "evaluations": int(res.nfev), "generations": int(res.nit), "message": str(res.message),
         "wall_time_s": time.perf_counter() - t_start, "package_version": __version__,
-        "warnings": warnings_,
+        "warnings": warnings_, "foot_model": foot_model(body),
     }
     if start is not None:  # J of the plan this round started from (J_initial is the template's)
         record["J_start"] = float(footstep_cost(start, body, weights))

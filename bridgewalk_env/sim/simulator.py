@@ -15,7 +15,7 @@ import numpy as np
 from ..config import check_positive
 from ..control.baseline import BaselineGains, load_baseline_gains
 from ..gait.inverse_dynamics import simulate_plan
-from ..gait.library import load_gait
+from ..gait.library import check_foot_model, load_gait
 from ..gait.spline import GaitPlan
 from ..human.body import HumanBody, _as_vector
 from ..dynamics import integrator as K
@@ -98,6 +98,7 @@ class WalkSimulator:
                  ctrl_dt: float = DEFAULT_CTRL_DT, approach: float = 1.1):
         self.body = body or HumanBody.default()
         self.plan = gait if isinstance(gait, GaitPlan) else load_gait(gait)
+        check_foot_model(self.plan, self.body)
         self.gains = gains or load_baseline_gains(self.plan.name)
         self.dt = check_positive("dt", dt)
         self.n_sub = int(round(check_positive("ctrl_dt", ctrl_dt) / dt))

@@ -159,6 +159,30 @@ def test_gait_files_are_checked(tmp_path, body):
         load_gait(tmp_path / "i.json")
 
 
+def test_a_gait_made_for_another_foot_is_refused(tmp_path, body):
+    """The shipped gaits record the foot they were made on; a simulator whose body has
+    another contact law or foot geometry refuses them, naming the file and the keys."""
+    import dataclasses
+
+    from bridgewalk_env.gait.library import foot_model
+    from bridgewalk_env.human import HumanBody
+    from bridgewalk_env.sim.simulator import WalkSimulator
+
+    for name in ("normal", "legs-together"):
+        assert load_gait(name).meta["optimisation"]["foot_model"] == foot_model(body)
+    WalkSimulator("normal", body=body)  # the foot it was made for
+    c = dataclasses.replace(body.config.contact, stiffness=4e4, hunt_crossley=0.85)
+    soft = HumanBody(dataclasses.replace(body.config, contact=c))
+    with pytest.raises(ValueError, match=r"normal\.json was optimised for another foot model: stiffness "
+                                         r"100000\.0 \(this body: 40000\.0\), .*hunt_crossley 0\.0"):
+        WalkSimulator("normal", body=soft)
+    toe = dataclasses.replace(body.config.foot, toe_fraction=0.09)
+    with pytest.raises(ValueError, match="toe_fraction"):
+        WalkSimulator("legs-together", body=HumanBody(dataclasses.replace(body.config, foot=toe)))
+    # a plan built in code carries no record and is not checked
+    WalkSimulator(initial_plan("normal", soft), body=soft)
+
+
 def test_plan_validation():
     with pytest.raises(ValueError, match="step_time"):
         GaitPlan("x", 0.0, np.arange(4) / 4, np.zeros((4, 3)), np.zeros(5))
@@ -178,6 +202,9 @@ def test_tiny_de_run_is_reproducible(body):
     assert r1["J_optimised"] <= r1["J_initial"] + 1e-12
     assert r1["warnings"] == [] and p1.touchdowns != initial_plan("normal", body).touchdowns  # where it lands
     assert {"J_initial", "J_optimised", "settings", "weights", "evaluations"} <= set(r1)
+    from bridgewalk_env.gait.library import foot_model
+
+    assert r1["foot_model"] == foot_model(body)  # the record says which foot it was made on
 
 
 def test_template_swing_options(body, tmp_path):
