@@ -25,7 +25,7 @@ from .load import plan_load_measures
 from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
-           "standing_height", "SUPPORT_MIN", "normative_angle_excess"]
+           "standing_height", "SUPPORT_MIN", "normative_angle_excess", "penetration_allowance"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -160,7 +160,8 @@ class CostWeights:
     loaded foot points slide over the judged footsteps (summed: it doubles with two),
     ``torque`` on the RMS joint torque per body weight·leg length (effort; keeps the
     optimum gentle), ``penetration`` (m⁻¹) on the deepest
-    contact penetration beyond 1 cm (a foot driven through the ground), ``joint_limit``
+    contact penetration beyond :func:`penetration_allowance` (a foot driven through the
+    ground), ``joint_limit``
     (rad⁻¹) on the largest excursion past the body's range of motion, ``flight`` on the
     fraction of the judged time with no foot loaded (walking has none: a walker that hops),
     ``impact`` (per body weight) on the total vertical ground force above 1.5 body
@@ -284,6 +285,14 @@ def _clearance_deficit(pos: np.ndarray, grf: np.ndarray, weight: float, dt: floa
     return total
 
 
+def penetration_allowance(body: HumanBody) -> float:
+    """Deepest contact penetration the cost lets pass, m: 1 cm, or 1.25 × one contact point's
+    static deflection under body weight if deeper (a heel strike puts ≈ 1.2 BW on the heel
+    point alone). The paper's 10⁵ N/m deflects 7.4 mm under BW (1 cm holds); the heel pad's
+    4·10⁴ N/m 1.8 cm (2.3 cm allowed)."""
+    return max(0.01, 1.25 * body.weight / body.config.contact.stiffness)
+
+
 #: 10-ms mean total vertical ground force (body weights) below which ``support`` counts
 SUPPORT_MIN = 0.3
 
@@ -369,7 +378,7 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     pos_slip = float((np.abs(vel[:-1, :, 0]) * loaded).sum() * dt)
     deepest = float(-pos[:, :, 1].min())
     terms["slip"] = (weights.slip * pos_slip) ** 2
-    terms["penetration"] = (weights.penetration * max(0.0, deepest - 0.01)) ** 2
+    terms["penetration"] = (weights.penetration * max(0.0, deepest - penetration_allowance(body))) ** 2
     vertical = sim["grf"][:, :, 1].sum(axis=1) / body.weight
     terms["flight"] = (weights.flight * float(np.mean(vertical < 0.05))) ** 2
     terms["impact"] = (weights.impact * max(0.0, float(vertical.max()) - 1.5)) ** 2

@@ -441,3 +441,20 @@ def test_new_cost_terms_default_off_and_add_their_squares(body):
     j1, t1 = footstep_cost(plan, body, CostWeights(torso_range=10.0), details=True)
     phi = simulate_plan(plan, body, 2.0)["q"][:, 2]
     assert j1 - j0 == pytest.approx((10.0 * np.ptp(phi)) ** 2, rel=1e-9)
+
+
+def test_penetration_allowance_follows_the_contact_stiffness(body):
+    """1 cm on the paper's stiff contact; 1.25 x one point's deflection under body weight on
+    a soft heel pad, and the cost's penetration term counts only beyond it."""
+    import dataclasses
+
+    from bridgewalk_env.gait.inverse_dynamics import penetration_allowance
+    from bridgewalk_env.human import HumanBody
+
+    assert penetration_allowance(body) == 0.01
+    soft = HumanBody(dataclasses.replace(body.config, contact=dataclasses.replace(body.config.contact,
+                                                                                  stiffness=4e4)))
+    assert penetration_allowance(soft) == pytest.approx(1.25 * soft.weight / 4e4)
+    plan = initial_plan("normal", soft)
+    _, t = footstep_cost(plan, soft, CostWeights(), details=True)
+    assert t["penetration"] == pytest.approx((100.0 * max(0.0, t["deepest_m"] - penetration_allowance(soft))) ** 2)
