@@ -20,13 +20,13 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  kp: {hip: 1329.5174, knee: 1169.6506, ankle: 495.4586}   # N m/rad
-  kd: {hip: 19.3608, knee: 105.1682, ankle: 17.3403}       # N m s/rad
+  kp: {hip: 1500.0, knee: 1500.0, ankle: 750.0}   # N m/rad (walker-load: hand start for the tuner)
+  kd: {hip: 60.0, knee: 60.0, ankle: 20.0}         # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1028.1709         # N m/rad: torso pitch held upright through the loaded hips
-    torso_kd: 92.5517          # N m s/rad
-    swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
+    torso_kp: 1000.0            # N m/rad: torso pitch held upright through the loaded hips
+    torso_kd: 90.0              # N m s/rad
+    swing_velocity_gain: 0.3    # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
   kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad
