@@ -26,7 +26,7 @@ from ..bridge.compliance import COMPLIANCE_RANGE
 from ..config import ConfigError, check_range
 
 __all__ = ["CriticalSearch", "SuccessRateSearch", "check_search_range", "find_critical_compliance",
-           "success_rate_search"]
+           "success_rate_search", "critical_from_rates", "critical_rate_interval"]
 
 @dataclass
 class CriticalSearch:
@@ -214,3 +214,107 @@ def success_rate_search(success_rate: Callable[[float], float], c_min: float, c_
     above = [] if first_fail is None else [c for c, o in zip(grid[first_fail + 1:], ok[first_fail + 1:]) if o]
     return SuccessRateSearch(evaluations=evals, threshold=thr, grid_success_rate=[rate_at.get(c) for c in grid],
                              passing_above=above, **out)
+
+
+def critical_from_rates(compliances, rates, threshold: float = 0.9) -> tuple[str, float | None]:
+    """The critical compliance on a set of evaluated compliances (the searches' definition).
+
+    Sorted by c, the compliances pass while ``rate >= threshold``; the critical compliance is
+    the last one of the passing run that starts at the stiffest. On the evaluations of a
+    :func:`success_rate_search` this is its ``critical_compliance`` (every passing bisection
+    point lies below the final bracket, every failing one above it).
+
+    Parameters
+    ----------
+    compliances, rates : array_like, shape (m,)
+        Evaluated compliances (> 0, distinct) and their success rates in [0, 1].
+    threshold : float
+        Passing rate, in (0, 1].
+
+    Returns
+    -------
+    (status, critical) : (str, float or None)
+        ``("found", c)``; ``("below_range", None)`` when the stiffest fails;
+        ``("above_range", c_max)`` when all pass (c_max: a lower bound).
+    """
+    c = np.asarray(compliances, dtype=float).ravel()
+    r = np.asarray(rates, dtype=float).ravel()
+    if c.size == 0 or c.shape != r.shape:
+        raise ValueError(f"compliances and rates must be non-empty and of one shape, got {c.shape} and {r.shape}")
+    if not np.all(np.isfinite(c)) or np.any(c <= 0) or np.unique(c).size != c.size:
+        raise ValueError("compliances must be distinct finite numbers > 0")
+    if not np.all((r >= 0.0) & (r <= 1.0)):
+        raise ValueError("rates must lie in [0, 1]")
+    if not 0.0 < threshold <= 1.0:
+        raise ValueError(f"threshold must lie in (0, 1], got {threshold}")
+    order = np.argsort(c)
+    c, ok = c[order], r[order] >= threshold
+    if ok.all():
+        return "above_range", float(c[-1])
+    first_fail = int(np.argmin(ok))
+    return ("below_range", None) if first_fail == 0 else ("found", float(c[first_fail - 1]))
+
+
+def critical_rate_interval(compliances, successes, n_episodes, threshold: float = 0.9, confidence: float = 0.95,
+                           n_resamples: int = 2000, seed: int = 0) -> dict[str, Any]:
+    """Episode-level interval of a critical compliance: a stratified bootstrap of the episodes.
+
+    Each evaluated compliance is a stratum: its ``n`` episodes (``k`` successes) are resampled
+    with replacement on their own (``scipy.stats.bootstrap``, one sample per compliance), the
+    critical compliance of every replicate is :func:`critical_from_rates` of the resampled
+    rates, and the interval is the percentile interval of those replicates, its ends taken
+    on the evaluated compliances (quantiles ``lower`` / ``higher`` of the bootstrap
+    distribution). It says how far the measured margin moves when the episodes are drawn
+    again. The strata are resampled independently, although the evaluation uses the same
+    seeds at every compliance (common random numbers correlate neighbouring outcomes): that
+    widens the interval a little.
+
+    Parameters
+    ----------
+    compliances : array_like, shape (m,)
+    successes : array_like of int, shape (m,)
+        Successful episodes at each compliance.
+    n_episodes : int or array_like of int, shape (m,)
+        Episodes at each compliance (>= 2 for an interval).
+    threshold, confidence : float
+    n_resamples, seed : int
+        Bootstrap replicates and the generator's seed (reproducible).
+
+    Returns
+    -------
+    dict
+        ``low``, ``high`` (float; None for an end below the evaluated range, and both None
+        with fewer than 2 episodes at a compliance), ``method``.
+    """
+    from scipy import stats
+
+    c = np.asarray(compliances, dtype=float).ravel()
+    k = np.asarray(successes).ravel()
+    n = np.broadcast_to(np.asarray(n_episodes), k.shape)
+    if c.shape != k.shape or c.size == 0:
+        raise ValueError(f"compliances and successes must be non-empty and of one shape, got {c.shape} and {k.shape}")
+    if np.any(k < 0) or np.any(k > n) or np.any(k != np.round(k)):
+        raise ValueError("successes must be integers in [0, n_episodes]")
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1), got {confidence}")
+    critical_from_rates(c, k / n, threshold)  # checks c, threshold
+    method = (f"stratified bootstrap of the episodes ({int(n_resamples)} resamples, one stratum per evaluated "
+              f"compliance), {confidence:.0%} percentile interval on the evaluated compliances")
+    if np.any(n < 2):
+        return {"low": None, "high": None, "method": method + ": not computed (fewer than 2 episodes)"}
+    order = np.argsort(c)
+    c, k, n = c[order], k[order], n[order]
+    samples = tuple(np.r_[np.ones(int(ki)), np.zeros(int(ni - ki))] for ki, ni in zip(k, n))
+
+    def statistic(*xs, axis=-1):
+        ok = np.stack([x.mean(axis=axis) for x in xs]) >= threshold  # (m, ...)
+        first = np.argmin(ok, axis=0)
+        return np.where(ok.all(axis=0), c[-1], np.where(first == 0, 0.0, c[np.maximum(first - 1, 0)]))
+
+    res = stats.bootstrap(samples, statistic, n_resamples=int(n_resamples), confidence_level=confidence,
+                          method="percentile", vectorized=True, random_state=np.random.default_rng(seed))
+    dist = res.bootstrap_distribution
+    alpha = (1.0 - confidence) / 2.0
+    low = float(np.quantile(dist, alpha, method="lower"))
+    high = float(np.quantile(dist, 1.0 - alpha, method="higher"))
+    return {"low": low if low > 0 else None, "high": high if high > 0 else None, "method": method}
