@@ -17,7 +17,7 @@ __all__ = ["plot_gait_against_normative"]
 def plot_gait_against_normative(t, q, grf, weight: float, normative, path: str | Path, skip_footsteps: int = 4,
                                 title: str = "", band_k: float = 2.0) -> Path:
     """Per-foot vertical and horizontal GRF over % stance (every stance thin, their mean
-    thick; the normative vertical mean ± SD band) and hip, knee, ankle over % stride
+    thick; the normative vertical and fore-aft mean ± SD bands) and hip, knee, ankle over % stride
     (mean ± ``band_k`` SD band), after ``skip_footsteps`` heel strikes.
 
     Parameters
@@ -53,6 +53,10 @@ def plot_gait_against_normative(t, q, grf, weight: float, normative, path: str |
             ax.fill_between(n.stance_percent, n.force_mean - n.force_sd, n.force_mean + n.force_sd, color="0.6",
                             alpha=0.35, label="people: mean ± SD (Gutenberg 2021)")
             ax.plot(n.stance_percent, n.force_mean, color="0.3", lw=1.2)
+        elif getattr(n, "fx_mean", None) is not None:
+            ax.fill_between(n.fx_stance_percent, n.fx_mean - n.fx_sd, n.fx_mean + n.fx_sd, color="0.6",
+                            alpha=0.35, label="people: mean ± SD (Fukuchi 2018, treadmill)")
+            ax.plot(n.fx_stance_percent, n.fx_mean, color="0.3", lw=1.2)
         ax.set_xlabel("% stance")
         ax.set_ylabel(f"{label} GRF of one foot (BW)")
         ax.axhline(0.0, color="0.8", lw=0.6)

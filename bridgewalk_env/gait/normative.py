@@ -3,7 +3,8 @@
 The files and their sources are in ``bridgewalk_env/gait/data/normative/README.md``:
 sagittal joint angles over the gait cycle (Fukuchi, Fukuchi & Duarte 2018, CC BY 4.0),
 one foot's vertical ground reaction over stance (Gutenberg Gait Database, Horst et al.
-2021) and gait timing (Fukuchi 2018). Angles are converted to the project's signs (hip
+2021), one foot's anterior-posterior (fore-aft) ground reaction over stance (Fukuchi 2018,
+treadmill) and gait timing (Fukuchi 2018). Angles are converted to the project's signs (hip
 flexion +, **knee extension +**, ankle dorsiflexion +) and stay in degrees; forces are in
 body weights.
 """
@@ -42,6 +43,13 @@ class NormativeGait:
     timing: dict
     """Stance fraction, double support, cadence, speed, step length (``timing.json``'s
     ``primary_set``: each ``{"mean": …, "sd": …}``)."""
+    fx_stance_percent: np.ndarray | None = None
+    """(k,) % of one foot's stance for the anterior-posterior force."""
+    fx_mean: np.ndarray | None = None
+    """(k,) anterior-posterior ground reaction of one foot, body weights, + forward (the
+    walking direction: braking is negative)."""
+    fx_sd: np.ndarray | None = None
+    """(k,) its SD between the curves (both legs of each person), body weights."""
 
 
 def _read_csv(path: Path) -> tuple[list[str], np.ndarray]:
@@ -62,8 +70,12 @@ def load_normative() -> NormativeGait:
     sd = np.column_stack([a[:, col[f"{j}_sd"]] for j in ("hip", "knee", "ankle")])
     gcol = {name: i for i, name in enumerate(hg)}
     timing = json.loads((NORMATIVE_DIR / "timing.json").read_text())["primary_set"]
+    hx, x = _read_csv(NORMATIVE_DIR / "grf_ap.csv")
+    xcol = {name: i for i, name in enumerate(hx)}
     arrays = [a[:, col["percent"]], mean, sd, g[:, gcol["percent_stance"]], g[:, gcol["fz_mean_bw"]],
               g[:, gcol["fz_sd_bw"]]]
-    for arr in arrays:
+    ap = {"fx_stance_percent": x[:, xcol["percent_stance"]], "fx_mean": x[:, xcol["fx_mean_bw"]],
+          "fx_sd": x[:, xcol["fx_sd_bw"]]}
+    for arr in (*arrays, *ap.values()):
         arr.setflags(write=False)
-    return NormativeGait(*arrays, timing=timing)
+    return NormativeGait(*arrays, timing=timing, **ap)
