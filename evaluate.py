@@ -1,21 +1,27 @@
 #!/usr/bin/env python
-"""Stability margin of a learned residual policy against the spline+PD baseline.
+"""Stability margin of learned residual policies against the spline+PD baseline.
 
 Examples
 --------
 python evaluate.py                                     # the shipped pretrained PPO policy
+python evaluate.py --runs runs/ppo_s*                  # the protocol: every seed of train.py --seeds
+python evaluate.py --policy my_policies:zero           # any callable obs (39,) -> action (6,)
 python evaluate.py --model runs/ppo_1/best_model.zip --out results/ppo_1
 python evaluate.py --model runs/ppo_1/model.zip --n-episodes 10 --n-grid 8   # quicker
 
 For each controller: the critical compliance (largest bridge compliance up to which it
-completes >= 90 % of seeded, perturbed crossings: log grid + bisection), and per
-compliance the success rate, steps, Hof's margin of stability, peak deck acceleration
-and comfort class; rigid ground (a 100x stiffer deck) and the nominal 10 Hz bridge.
-Writes OUT/report.json, OUT/report.csv and OUT/report.png. Without --model (the shipped
-policy) OUT defaults to pretrained/, beside the policy files: pretrained/report.json is the
-one source of the headline numbers the docs state (tests/test_headline_numbers.py checks
-them). There an existing report is refused unless --overwrite (the policy files are never
-touched); any other existing non-empty OUT is refused unless --overwrite.
+completes >= 90 % of seeded, perturbed crossings: log grid + bisection) and its first
+frequency f1, the success-rate curve over compliance, and per compliance the success rate,
+steps, Hof's margin of stability, peak deck acceleration and comfort class; rigid ground
+(a 100x stiffer deck) and the nominal 10 Hz bridge. Per controller also a 95 % interval:
+across training seeds (--runs, one algorithm with several seeds) the IQM with a
+stratified-bootstrap interval, for one policy (and the baseline) a bootstrap of its
+episodes (agents/protocol.py). Writes OUT/report.json, OUT/report.csv and OUT/report.png.
+Without --model/--runs/--policy (the shipped policy) OUT defaults to pretrained/, beside the
+policy files: pretrained/report.json is the one source of the headline numbers the docs
+state (tests/test_headline_numbers.py checks them). There an existing report is refused
+unless --overwrite (the policy files are never touched); any other existing non-empty OUT is
+refused unless --overwrite. Every input is checked before the first episode runs.
 """
 
 from __future__ import annotations
@@ -26,7 +32,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
 PRETRAINED = ROOT / "pretrained" / "ppo_bridgewalk.zip"
-DEFAULT_OUT = "results/evaluation"  # with --model or --baseline-only
+DEFAULT_OUT = "results/evaluation"  # with --model, --runs, --policy or --baseline-only
 REPORT_FILES = ("report.json", "report.csv", "report.png")
 
 
@@ -34,6 +40,11 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("--model", help=f"SB3 model zip (default: the shipped {PRETRAINED.relative_to(ROOT)})")
+    p.add_argument("--runs", nargs="+", metavar="RUN_DIR",
+                   help="run directories of train.py (e.g. runs/ppo_s*): each seed's best model; aggregated per "
+                        "algorithm across seeds")
+    p.add_argument("--policy", action="append", metavar="MODULE:FUNCTION",
+                   help="any callable obs -> action (6,) in [-1, 1]; MODULE importable or a .py path (repeatable)")
     p.add_argument("--vecnormalize", help="its VecNormalize statistics (default: the file saved beside it)")
     p.add_argument("--out", help=f"output folder (default: {PRETRAINED.parent.relative_to(ROOT)}/ for the shipped "
                                  f"policy, else {DEFAULT_OUT})")
@@ -47,6 +58,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--threshold", type=float, default=0.9, help="passing success rate (default: 0.9)")
     p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
     p.add_argument("--no-floquet", action="store_true", help="skip the Floquet multipliers")
+    p.add_argument("--workers", type=int, default=2,
+                   help="processes, one controller (or seed) each (default: 2; 1: all in this process)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads per process (default: 1)")
     return p
 
 
@@ -57,48 +71,111 @@ def main(argv: list[str] | None = None) -> int:
     from bridgewalk_env.io import check_output_dir, prepare_output_dir
 
     try:  # refused before anything heavy is imported or loaded
+        check_counts(args)
         output_dir(args, check_output_dir)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
-    from agents.baseline import BaselinePolicy
-    from agents.evaluation import MarginSettings, stability_margin
-    from agents.loading import load_controller, training_env_kwargs
-    from agents.report import write_report
+    from agents.evaluation import MarginSettings
+    from agents.protocol import job_dict, run_jobs
+    from agents.report import controller_entries, write_report
 
     try:
         settings = MarginSettings(c_min=args.c_min, c_max=args.c_max, n_grid=args.n_grid, rel_tol=args.rel_tol,
                                   threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed)
-        controllers = {"baseline": BaselinePolicy()}
-        model_path, env_kwargs = None, {}
-        if not args.baseline_only:
-            model_path = Path(args.model) if args.model else PRETRAINED
-            # the env the model was trained on (its run's config.yml); both controllers run on it
-            env_kwargs = training_env_kwargs(model_path)
-            controllers["learned"] = load_controller(model_path, args.vecnormalize,
-                                                     privileged=bool(env_kwargs.get("privileged", False)))
+        jobs, env_kwargs, model_path = make_jobs(args)
         out = output_dir(args, prepare_output_dir)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
-    results = {}
-    for name, controller in controllers.items():
-        print(f"evaluating {name} ...", flush=True)
-        results[name] = stability_margin(controller, settings, env_kwargs=env_kwargs)
-        results[name]["floquet"] = None if args.no_floquet else floquet(controller, env_kwargs)
-        crit = results[name]["critical_compliance_lower_bound"]
-        print(f"  critical compliance: {'none' if crit is None else f'{crit:.4g}'} "
-              f"({results[name]['search']['status']}); rigid {results[name]['rigid']['success_rate']:.2f}, "
-              f"10 Hz bridge {results[name]['nominal']['success_rate']:.2f}", flush=True)
-    report = write_report(out, results, {**asdict(settings), "env_kwargs": env_kwargs},
-                          {"model": str(model_path) if model_path else None})
+
+    def done(job, res) -> None:
+        crit = res["critical_compliance_lower_bound"]
+        seed = "" if job.seed is None else f" seed {job.seed}"
+        print(f"{job.name}{seed}: critical compliance {'none' if crit is None else f'{crit:.4g}'} "
+              f"({res['search']['status']}); rigid {res['rigid']['success_rate']:.2f}, "
+              f"10 Hz bridge {res['nominal']['success_rate']:.2f}", flush=True)
+
+    print(f"evaluating {len(jobs)} controller(s) in {min(args.workers, len(jobs))} process(es); the first run "
+          "compiles the physics kernels (~30 s)", flush=True)
+    try:
+        results = run_jobs(jobs, settings, env_kwargs, with_floquet=not args.no_floquet, workers=args.workers,
+                           threads=args.threads, done=done)
+    except ValueError as exc:  # a --policy that answers badly mid-run
+        print(f"evaluate.py: error: {exc}", file=sys.stderr)
+        return 2
+    controllers = controller_entries(jobs, results, (settings.c_min, settings.c_max))
+    report = write_report(out, controllers, {**asdict(settings), "env_kwargs": env_kwargs},
+                          {"model": str(model_path) if model_path else None,
+                           "jobs": [job_dict(j) for j in jobs]})
     if report["margin_ratio"] is not None:
         print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
     elif report["margin_ratio_lower_bound"] is not None:
         print(f"margin ratio learned / baseline: > {report['margin_ratio_lower_bound']:.2f} "
               "(the learned policy passes the whole compliance grid)")
+    for name, ratio in report.get("margin_ratios", {}).items():
+        if name != "learned" and ratio is not None:
+            print(f"margin ratio {name} / baseline (IQM): {ratio:.2f}")
     print(f"report: {out / 'report.json'}")
     return 0
+
+
+def check_counts(args: argparse.Namespace) -> None:
+    """The integer options that MarginSettings does not check."""
+    for name in ("workers", "threads"):
+        v = getattr(args, name)
+        if v < 1:
+            raise ValueError(f"--{name} must be a positive integer, got {v}")
+    if args.baseline_only and (args.model or args.runs or args.policy):
+        raise ValueError("--baseline-only evaluates the baseline alone; give no --model, --runs or --policy")
+
+
+def make_jobs(args: argparse.Namespace):
+    """The controllers to evaluate, every source checked (nothing is run): (jobs, env_kwargs, model path).
+
+    The baseline always; then the shipped policy (no --model/--runs/--policy), --model as
+    ``learned``, each --runs directory under its algorithm's name, each --policy as ``policy``
+    (``policy_2``, ... for more). All of them run on one env: that of the runs or the model.
+    """
+    from agents.loading import check_runs, import_policy, model_algo, training_env_kwargs
+    from agents.protocol import Job
+    from bridgewalk_env.envs.config import load_env_config
+    from bridgewalk_env.envs.vector_kernel import OBS_BASE, OBS_PRIVILEGED
+
+    runs = check_runs(args.runs) if args.runs else []
+    env_kwargs: dict = runs[0].env_kwargs if runs else {}
+    model_path = None
+    if not (args.baseline_only or args.runs or args.policy) or args.model:
+        model_path = Path(args.model) if args.model else PRETRAINED
+        model_algo(model_path)  # an SB3 zip, or a clear error
+        kw = training_env_kwargs(model_path)
+        if runs and kw != env_kwargs:
+            raise ValueError(f"--model {model_path} was trained on env_kwargs {kw}, the --runs on {env_kwargs}")
+        env_kwargs = kw
+    privileged = bool(load_env_config(None, **env_kwargs).privileged)
+    jobs = [Job("baseline", "baseline", privileged=privileged)]
+    if model_path is not None:
+        from agents.loading import load_controller
+
+        load_controller(model_path, args.vecnormalize, privileged=privileged)  # the statistics, the shapes
+        jobs.append(Job("learned", "model", str(model_path), args.vecnormalize, privileged=privileged))
+    for run in runs:
+        load_controller_checked(run, privileged)
+        jobs.append(Job(run.algo, "model", str(run.model), None, run.seed, privileged))
+    for k, spec in enumerate(args.policy or []):
+        import_policy(spec, OBS_PRIVILEGED if privileged else OBS_BASE)
+        jobs.append(Job("policy" if k == 0 else f"policy_{k + 1}", "policy", spec, privileged=privileged))
+    return jobs, env_kwargs, model_path
+
+
+def load_controller_checked(run, privileged: bool) -> None:
+    """A run's model loads with its statistics and fits the env (else ValueError naming the run)."""
+    from agents.loading import load_controller
+
+    try:
+        load_controller(run.model, None, privileged=privileged)
+    except ValueError as exc:
+        raise ValueError(f"--runs {str(run.path)!r}: {exc}") from None
 
 
 def output_dir(args: argparse.Namespace, prepare_output_dir) -> Path:
@@ -108,7 +185,8 @@ def output_dir(args: argparse.Namespace, prepare_output_dir) -> Path:
     --overwrite) and nothing but the report files is ever written or replaced.
     """
     if args.out is None:
-        args.out = str(PRETRAINED.parent) if not (args.model or args.baseline_only) else DEFAULT_OUT
+        args.out = str(PRETRAINED.parent) if not (args.model or args.baseline_only or args.runs or args.policy) \
+            else DEFAULT_OUT
     out = Path(args.out)
     if out.resolve() == PRETRAINED.parent:
         existing = [f for f in REPORT_FILES if (out / f).exists()]
@@ -117,22 +195,6 @@ def output_dir(args: argparse.Namespace, prepare_output_dir) -> Path:
                              "pass --overwrite to replace it")
         return out
     return prepare_output_dir(out, overwrite=args.overwrite)
-
-
-def floquet(controller, env_kwargs: dict) -> dict:
-    """Largest Floquet multiplier (per stride) of the deterministic nominal walk on rigid ground.
-
-    ``agents.stepmap.controller_floquet``: the closed loop with this controller on the env
-    engine (finite-difference stride Jacobians, product over 6 strides). For a learned
-    policy the float32 observation limits the resolution: read it with its ε/10 check.
-    A failure here is recorded, not raised, so the margin search before it is not lost.
-    """
-    from agents.stepmap import controller_floquet
-
-    try:
-        return controller_floquet(controller, env_kwargs=env_kwargs)
-    except Exception as exc:  # noqa: BLE001 (reported in the result)
-        return {"status": "error", "message": f"{type(exc).__name__}: {exc}", "max_modulus": None}
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ Examples
 python train.py --algo ppo                               # the default run (~7 min, 2 cores)
 python train.py --algo sac --total-timesteps 200000 --n-envs 8 learning_rate=1e-4
 python train.py --resume runs/ppo_1                      # continue a stopped or killed run
+python train.py --algo ppo --seeds 0 1 2 3 4             # the protocol: runs/ppo_s0 ... runs/ppo_s4
 
 ``key=value`` arguments override hyperparameters of ``configs/agents/<algo>.yaml``
 (dotted keys reach nested ones: ``policy_kwargs.log_std_init=-2``); values are read as
@@ -28,6 +29,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--total-timesteps", type=int, help="environment steps (default: the config's n_timesteps)")
     p.add_argument("--n-envs", type=int, help="walkers simulated together (default: the config's n_envs)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    p.add_argument("--seeds", type=int, nargs="+", metavar="SEED",
+                   help="train one run per seed, LOG_DIR/<algo>_s<SEED> (distinct, >= 0; replaces --seed)")
+    p.add_argument("--overwrite", action="store_true",
+                   help="with --seeds: replace existing run directories of those seeds (default: refused)")
     p.add_argument("--device", default="cpu", help="torch device (default: cpu)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default: 1, the env uses the other core)")
     p.add_argument("--log-dir", default="runs", help="parent of the run directories (default: runs)")
@@ -41,19 +46,26 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from agents.factory import parse_overrides
-    from agents.training import TrainArgs, resume, train
+    from agents.training import TrainArgs, resume, train, train_seeds
 
     progress = sys.stdout.isatty() and not args.no_progress
     try:
         if args.resume:
-            if args.overrides or args.config:
-                raise ValueError("--resume continues a run with its own config; give no overrides or --config")
+            if args.overrides or args.config or args.seeds:
+                raise ValueError("--resume continues a run with its own config; give no overrides, --config or --seeds")
             run_dir = resume(args.resume, progress_bar=progress)
         else:
             targs = TrainArgs(algo=args.algo, config=args.config, total_timesteps=args.total_timesteps,
                               n_envs=args.n_envs, seed=args.seed, device=args.device, log_dir=args.log_dir,
                               overrides=parse_overrides(args.overrides), progress_bar=progress, verbose=args.verbose,
                               threads=args.threads)
+            if args.seeds is not None:
+                for run_dir in train_seeds(targs, args.seeds, overwrite=args.overwrite):
+                    print(f"run directory: {run_dir}", flush=True)
+                return 0
+            if args.overwrite:
+                raise ValueError("--overwrite applies to --seeds only (a single run never overwrites: it takes "
+                                 "the next free LOG_DIR/<algo>_<k>)")
             run_dir = train(targs)
     except (ValueError, FileNotFoundError) as exc:
         print(f"train.py: error: {exc}", file=sys.stderr)

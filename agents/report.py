@@ -4,10 +4,19 @@
 
     {"controllers": {"baseline": {"critical_compliance": c, "critical_first_frequency": Hz,
                                   "rigid": {...}, "nominal": {...}, "per_compliance": [...],
-                                  "search": {...}, "floquet": {...} | null},
-                     "learned": {...}},
+                                  "search": {...}, "floquet": {...} | null,
+                                  "critical_compliance_ci95": [lo, hi], "critical_f1": Hz, "seeds": [...], ...},
+                     "learned": {...},
+                     "ppo": {"critical_compliance": IQM over seeds, "critical_compliance_ci95": [lo, hi],
+                             "critical_f1": Hz, "seeds": [...], "runs": [one full result per seed]}},
      "margin_ratio": learned / baseline critical compliance,
+     "margin_ratios": {name: critical compliance / the baseline's},
      "settings": {...}, "metadata": {...}}
+
+A controller evaluated once (the baseline, the shipped or a ``--model`` policy, a
+``--policy``) keeps the layout it always had, with the protocol's keys added
+(:mod:`agents.protocol`); an algorithm evaluated over several training seeds (``--runs``)
+has the aggregate keys and its seeds' full results under ``runs``.
 """
 
 from __future__ import annotations
@@ -19,7 +28,7 @@ import numpy as np
 
 from bridgewalk_env.io import run_metadata, save_figure, write_json
 
-__all__ = ["write_report", "CSV_COLUMNS"]
+__all__ = ["write_report", "controller_entries", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("controller", "compliance", "first_frequency_hz", "episodes", "success_rate", "fall_rate",
                "steps_mean", "distance_mean_m", "peak_deck_acceleration_median", "peak_deck_acceleration_max",
@@ -39,6 +48,36 @@ def metadata(extra: Mapping[str, Any] | None = None) -> dict[str, Any]:
                          **dict(extra or {})})
 
 
+def controller_entries(jobs, results, c_range) -> dict[str, dict[str, Any]]:
+    """The report's ``controllers`` from the evaluated jobs (in order; :func:`agents.protocol.run_jobs`).
+
+    A name evaluated once keeps its result (with the protocol keys); a name with several
+    jobs (the seeds of one algorithm) becomes the aggregate (:func:`agents.protocol.aggregate`)
+    with the seeds' results under ``runs``.
+    """
+    from .protocol import aggregate
+
+    grouped: dict[str, list[tuple[Any, dict[str, Any]]]] = {}
+    for job, res in zip(jobs, results):
+        grouped.setdefault(job.name, []).append((job, res))
+    out: dict[str, dict[str, Any]] = {}
+    for name, items in grouped.items():
+        if len(items) == 1:
+            out[name] = items[0][1]
+            continue
+        runs = [{"seed": job.seed, "source": job.source, **res} for job, res in items]
+        entries = [res["seeds"][0] for _, res in items]
+        out[name] = {**aggregate(entries, c_range), "algo": name, "runs": runs}
+    return out
+
+
+def _units(name: str, res: Mapping[str, Any]) -> list[tuple[str, Mapping[str, Any]]]:
+    """(label, single result) of a controller: itself, or each of its seeds' runs."""
+    if "runs" in res:
+        return [(f"{name}/seed{r['seed']}", r) for r in res["runs"]]
+    return [(name, res)]
+
+
 def write_report(out: Path, controllers: Mapping[str, dict[str, Any]], settings: Mapping[str, Any],
                  extra_metadata: Mapping[str, Any] | None = None) -> dict[str, Any]:
     """Write report.json, report.csv, report.png into ``out`` (atomically); returns the report."""
@@ -54,10 +93,13 @@ def write_report(out: Path, controllers: Mapping[str, dict[str, Any]], settings:
     # ratio is then only bounded from below
     lower = controllers.get("learned", {}).get("critical_compliance_lower_bound")
     report["margin_ratio_lower_bound"] = (lower or learned) / base if base and (lower or learned) else None
+    report["margin_ratios"] = {name: (res["critical_compliance"] / base if base and res["critical_compliance"]
+                                      else None) for name, res in controllers.items() if name != "baseline"}
     rows = []
     for name, res in controllers.items():
-        for entry in [res["rigid"], *res["per_compliance"]]:
-            rows.append([name, *(entry[k] for k in _KEYS)])
+        for label, unit in _units(name, res):
+            for entry in [unit["rigid"], *unit["per_compliance"]]:
+                rows.append([label, *(entry[k] for k in _KEYS)])
     write_csv(out / "report.csv", list(CSV_COLUMNS), rows)
     _plot(out / "report.png", controllers, settings)
     write_json(out / "report.json", report)
@@ -69,7 +111,8 @@ def _plot(path: Path, controllers: Mapping[str, dict[str, Any]], settings: Mappi
 
     fig, axes = figure(3, 1, figsize=(7.5, 9.0), sharex=True)
     f_nominal = None
-    for k, (name, res) in enumerate(controllers.items()):
+    units = [u for name, res in controllers.items() for u in _units(name, res)]
+    for k, (name, res) in enumerate(units):
         pc = res["per_compliance"]
         c = np.array([e["compliance"] for e in pc])
         f_nominal = pc[0]["first_frequency"] * np.sqrt(pc[0]["compliance"])

@@ -1,12 +1,14 @@
 """Training runs: a run directory per run, checkpoints, resume after a crash.
 
 A run directory ``<log_dir>/<algo>_<k>`` (``k`` the next free number: nothing is ever
-overwritten) holds
+overwritten), or ``<log_dir>/<algo>_s<seed>`` for the seeded protocol (:func:`train_seeds`:
+``train.py --seeds 0 1 2 3 4``; an existing one is refused unless ``overwrite``) holds
 
 ==========================  ===================================================
 config.yml                  the resolved hyperparameters (file + overrides)
 args.yml                    the command-line arguments
 command.txt                 the command lines that made and resumed the run
+metadata.json               seed, package version, git commit, library versions, time
 checkpoints/                ``model_<steps>_steps.zip`` + ``model_vecnormalize_<steps>_steps.pkl``
                             (+ the replay buffer for SAC/TD3) every ``checkpoint_freq`` steps
 evaluations.json            periodic evaluations at fixed compliances
@@ -29,15 +31,17 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
+import numpy as np
 import yaml
 
 from bridgewalk_env.io import atomic_path, write_json
 
 from .factory import ALGOS, algo_class, apply_overrides, load_hyperparams, make_model, make_vec_env, validate
 
-__all__ = ["TrainArgs", "train", "resume", "new_run_dir", "latest_checkpoint"]
+__all__ = ["TrainArgs", "train", "train_seeds", "check_seeds", "seed_run_dir", "resume", "new_run_dir",
+           "latest_checkpoint"]
 
 _CKPT = re.compile(r"model_(\d+)_steps\.zip$")
 
@@ -111,6 +115,15 @@ def _append_command(run_dir: Path) -> None:
         f.write(shlex.join([Path(sys.executable).name, *sys.argv]) + "\n")
 
 
+def _write_metadata(run_dir: Path, args: TrainArgs) -> None:
+    import torch
+
+    from .report import metadata
+
+    write_json(run_dir / "metadata.json", {**metadata(), "algo": args.algo, "seed": int(args.seed),
+                                           "torch_threads": int(torch.get_num_threads())})
+
+
 def _callbacks(run_dir: Path, hp: dict[str, Any], algo: str):
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
 
@@ -162,8 +175,68 @@ def _set_threads(n: int) -> None:
     torch.set_num_threads(int(n))
 
 
-def train(args: TrainArgs) -> Path:
-    """Train a new run; returns its directory. Bad arguments raise before anything is written."""
+def seed_run_dir(log_dir: str | Path, algo: str, seed: int) -> Path:
+    """The run directory of one seed of the protocol: ``<log_dir>/<algo>_s<seed>``."""
+    return Path(log_dir) / f"{algo}_s{int(seed)}"
+
+
+def check_seeds(seeds: Sequence[int], log_dir: str | Path, algo: str, overwrite: bool = False) -> list[Path]:
+    """The run directories of ``seeds``, checked before any training starts.
+
+    Raises
+    ------
+    ValueError
+        No seeds, a seed that is not a non-negative integer, a seed given twice, or a run
+        directory that exists (unless ``overwrite``; then only a run directory of
+        train.py, with its config.yml and args.yml, may be replaced, never another folder).
+    """
+    seeds = list(seeds)
+    if not seeds:
+        raise ValueError("--seeds needs at least one seed")
+    bad = [s for s in seeds if isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0]
+    if bad:
+        raise ValueError(f"--seeds must be non-negative integers, got {', '.join(map(repr, bad))}")
+    dup = sorted({int(s) for s in seeds if seeds.count(s) > 1})
+    if dup:
+        raise ValueError(f"--seeds lists {', '.join(map(str, dup))} more than once; give each seed once")
+    dirs = [seed_run_dir(log_dir, algo, s) for s in seeds]
+    existing = [d for d in dirs if d.exists()]
+    if existing and not overwrite:
+        raise ValueError(f"run director{'ies' if len(existing) > 1 else 'y'} {', '.join(map(str, existing))} "
+                         "already exist; pass --overwrite to replace them, or choose another --log-dir")
+    foreign = [d for d in existing if not all((d / f).is_file() for f in ("config.yml", "args.yml"))]
+    if foreign:
+        raise ValueError(f"{', '.join(map(str, foreign))} exist and are not run directories of train.py; "
+                         "--overwrite replaces only run directories: move them away")
+    return dirs
+
+
+def train_seeds(args: TrainArgs, seeds: Sequence[int], overwrite: bool = False) -> list[Path]:
+    """One run per seed, ``<log_dir>/<algo>_s<seed>``, one after the other; returns their directories.
+
+    Everything is checked before the first run starts (the seeds and directories by
+    :func:`check_seeds`, the hyperparameters by :func:`resolve_hyperparams`); with
+    ``overwrite`` an existing run directory is removed just before its seed trains.
+    """
+    import shutil
+    from dataclasses import replace
+
+    dirs = check_seeds(seeds, args.log_dir, args.algo, overwrite)
+    resolve_hyperparams(args)
+    out = []
+    for seed, run_dir in zip(seeds, dirs):
+        if run_dir.exists():
+            shutil.rmtree(run_dir)
+        out.append(train(replace(args, seed=int(seed)), run_dir=run_dir))
+    return out
+
+
+def train(args: TrainArgs, run_dir: str | Path | None = None) -> Path:
+    """Train a new run; returns its directory. Bad arguments raise before anything is written.
+
+    ``run_dir``: the directory to create (it must not exist); default the next free
+    ``<log_dir>/<algo>_<k>``.
+    """
     hp = resolve_hyperparams(args)
     _set_threads(args.threads)
     # the env first: it checks env_kwargs, and a refused value must leave no run directory
@@ -174,11 +247,17 @@ def train(args: TrainArgs) -> Path:
     except (TypeError, ValueError, AssertionError) as exc:
         env.close()
         raise ValueError(f"the {args.algo} hyperparameters were refused: {type(exc).__name__}: {exc}") from None
-    run_dir = new_run_dir(args.log_dir, args.algo)
+    if run_dir is None:
+        run_dir = new_run_dir(args.log_dir, args.algo)
+    else:
+        run_dir = Path(run_dir)
+        run_dir.parent.mkdir(parents=True, exist_ok=True)
+        run_dir.mkdir()
     model.tensorboard_log = str(run_dir / "tb")  # what make_model(..., tensorboard_log) would have set
     _write_yaml(run_dir / "config.yml", hp)
     _write_yaml(run_dir / "args.yml", {**asdict(args), "overrides": dict(args.overrides)})
     _append_command(run_dir)
+    _write_metadata(run_dir, args)
     _learn(model, run_dir, hp, args.algo, hp["n_timesteps"], args.progress_bar, reset=True)
     env.close()
     return run_dir
