@@ -20,7 +20,12 @@ van de Panne 2007) does:
   torso at the plan's pitch and pitch rate under inverse dynamics (a stride table
   beside u_ff) instead of upright, so the swing thigh keeps its planned world angle
   ψ_des + φ2,plan. Off for the normal gait (its plan rocks ±1.9°; its gains and the
-  results built on them were made upright).
+  results built on them were made upright);
+- **double support by roles** (``BalanceGains.double_support_lead`` θ, 0 = off, the
+  shipped gaits): in double support the leading leg takes the torso law once it carries θ
+  of the load and the trailing leg pushes off on its own PD and plan. With load shares
+  (θ = 0) a gait with 20 % double support hands the trailing hip half over to the torso
+  during push-off; that law was made for a gait with ≈ 2 % (walker-load work, docs/gait.md).
 
 The loads used are the last substep's contact forces, carried between calls with the
 phase-reset timers (``ctrl_state`` of :func:`bridgewalk_env.sim.walk.walk`), so the
@@ -37,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import check_nonnegative, check_positive, default_config_path, from_mapping, load_yaml
+from ..config import check_nonnegative, check_positive, check_range, default_config_path, from_mapping, load_yaml
 
 __all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains"]
 
@@ -66,11 +71,16 @@ class BalanceGains:
     swing_velocity_gain: float
     plan_torso: bool = False
     """Hold the torso at the plan's pitch under inverse dynamics instead of upright."""
+    double_support_lead: float = 0.0
+    """θ in [0, 1]: in double support the leading leg takes the torso law once it carries θ
+    of the load, the trailing leg pushes off tracking its plan (0: both by their load
+    shares, the law of a gait with little double support; :func:`bridgewalk_env.control.law.balance`)."""
 
     def __post_init__(self) -> None:
         check_nonnegative("torso_kp", self.torso_kp)
         check_nonnegative("torso_kd", self.torso_kd)
         check_nonnegative("swing_velocity_gain", self.swing_velocity_gain)
+        check_range("double_support_lead", self.double_support_lead, 0.0, 1.0)
         if not isinstance(self.plan_torso, (bool, np.bool_)):
             raise ValueError(f"plan_torso must be true or false, got {self.plan_torso!r}")
 
@@ -94,8 +104,8 @@ class BaselineGains:
         g[0] = self.kp.per_joint()
         g[1] = self.kd.per_joint()
         g[2] = self.torque_limit.per_joint()
-        g[3, :5] = [self.balance.torso_kp, self.balance.torso_kd, self.balance.swing_velocity_gain, speed,
-                    1.0 if self.balance.plan_torso else 0.0]
+        g[3, :6] = [self.balance.torso_kp, self.balance.torso_kd, self.balance.swing_velocity_gain, speed,
+                    1.0 if self.balance.plan_torso else 0.0, self.balance.double_support_lead]
         return g
 
 

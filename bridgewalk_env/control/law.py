@@ -29,7 +29,8 @@ CTRL_STATE_SIZE = 2 + 2 * N_CONTACT
 #: rows of the ``gains`` array: Kp, Kd, u_max per joint; then the balance gains in
 #: row 3: torso pitch Kp (N m/rad) and Kd (N m s/rad), swing-hip COM-velocity gain
 #: (rad per m/s), the planned forward speed (m/s), and 1 to hold the torso at the plan's
-#: pitch instead of upright (``BalanceGains.plan_torso``)
+#: pitch instead of upright (``BalanceGains.plan_torso``), and θ of the double-support
+#: roles (``BalanceGains.double_support_lead``; 0: load shares)
 GAIN_ROWS = ("kp", "kd", "u_max", "balance")
 
 
@@ -86,16 +87,31 @@ def balance(q, qd, com_vx, force, gains, ctrl, phi_ref, phid_ref):
     - Both hold the torso at (φ_ref, φ̇_ref) instead of upright: the plan's torso pitch
       under inverse dynamics with ``plan_torso``, else 0 (the world-frame thigh angle of
       the plan is ψ_ref + φ_ref).
+    - Double support by roles (``BalanceGains.double_support_lead`` = θ > 0, row 3 column 5):
+      the shares are not the load shares but roles — the leading leg (larger world thigh
+      angle φ2 + ψ_hip) takes the torso law in proportion to its load share up to θ and
+      fully beyond it, the trailing leg gets the rest (it pushes off tracking its plan).
+      With θ = 0 the shares are the load shares (a gait with little double support).
 
     ``force`` is the contact force of the previous substep.
     """
     load_r = force[0, 1] + force[1, 1]
     load_l = force[2, 1] + force[3, 1]
     total = load_r + load_l
+    s_r = load_r / total if total > 1.0 else 0.0
+    s_l = load_l / total if total > 1.0 else 0.0
+    theta = gains[3, 5]
+    if theta > 0.0 and total > 1.0:
+        # double support by roles: the leading leg (its thigh further forward in the world)
+        # takes the torso once it carries theta of the load; the trailing leg tracks its plan
+        lead_r = q[3] >= q[6]
+        s_lead = s_r if lead_r else s_l
+        r_lead = min(1.0, max(0.0, s_lead) / theta)
+        s_r = r_lead if lead_r else 1.0 - r_lead
+        s_l = 1.0 - s_r
     for leg in range(2):
         j = 3 * leg
-        load = load_r if leg == 0 else load_l
-        share = load / total if total > 1.0 else 0.0
+        share = s_r if leg == 0 else s_l
         if share < 0.0:
             share = 0.0
         # stance: hand the hip over to the torso-pitch law by the load share (the joint

@@ -30,7 +30,8 @@ def gains_from_vector(x, template: BaselineGains) -> BaselineGains:
     """Baseline gains from the vector of ``GAIN_NAMES`` (limits from ``template``)."""
     x = [float(v) for v in x]
     return replace(template, kp=JointGains(*x[0:3]), kd=JointGains(*x[3:6]),
-                   balance=BalanceGains(x[6], x[7], x[8], template.balance.plan_torso))
+                   balance=BalanceGains(x[6], x[7], x[8], template.balance.plan_torso,
+                                        template.balance.double_support_lead))
 
 
 def vector_from_gains(gains: BaselineGains) -> list[float]:

@@ -122,6 +122,38 @@ def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it()
             assert swing_target == pytest.approx(-0.05)
 
 
+def test_double_support_by_roles_hands_the_torso_to_the_leading_leg():
+    """θ = 0: each hip is handed to the torso law by its leg's load share. θ > 0: the leading
+    leg (larger world thigh angle) takes it by share / θ (fully beyond θ), the trailing leg
+    keeps the rest of its PD and its world-frame swing target; bad θ is refused."""
+    from dataclasses import replace
+
+    from bridgewalk_env.control.baseline import BalanceGains
+    from bridgewalk_env.control.law import balance
+
+    sim = WalkSimulator("normal")
+    q, qd = np.zeros(9), np.zeros(9)
+    q[2], q[3], q[6] = 0.02, 0.35, -0.15  # right thigh forward: the right leg leads
+    force = np.zeros((4, 2))
+    force[0, 1], force[2, 1] = 0.1 * 700.0, 0.9 * 700.0  # the leading foot carries 10 %
+
+    def shares(theta):
+        g = replace(sim.gains, balance=replace(sim.gains.balance, double_support_lead=theta)).kernel_array(sim.speed)
+        ctrl = np.zeros((6, 6))
+        ctrl[3], ctrl[4] = g[0], g[1]
+        balance(q, qd, sim.speed, force, g, ctrl, 0.0, 0.0)
+        return 1.0 - ctrl[3, 0] / g[0, 0], 1.0 - ctrl[3, 3] / g[0, 3]  # share of each hip handed over
+
+    assert shares(0.0) == pytest.approx((0.1, 0.9))
+    assert shares(0.2) == pytest.approx((0.5, 0.5))
+    assert shares(0.05) == pytest.approx((1.0, 0.0))  # beyond θ: the leading leg holds the torso alone
+    q[3], q[6] = -0.15, 0.35  # now the left leg leads and carries 90 %: it takes the torso
+    assert shares(0.2) == pytest.approx((0.0, 1.0))
+    for bad in (-0.1, 1.5):
+        with pytest.raises(ValueError, match="double_support_lead"):
+            BalanceGains(1.0, 1.0, 0.1, double_support_lead=bad)
+
+
 def test_the_walk_reads_the_plan_torso_flag_and_table():
     """With ``plan_torso`` the compiled walk reads the torso columns of the stride table:
     it walks differently from the upright law, and exactly like it when those columns are
