@@ -20,13 +20,16 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  kp: {hip: 1500.0, knee: 1500.0, ankle: 750.0}   # N m/rad (walker-load: hand start for the tuner)
+  # walker-load branch, hand gains (not tuned) for plan p2 on the heel-pad contact with double
+  # support by roles: 30 footsteps at 1.06 m/s, 0.62 m, 10/11 starts (tools/walker_load/README.md)
+  kp: {hip: 3000.0, knee: 3000.0, ankle: 1500.0}   # N m/rad
   kd: {hip: 60.0, knee: 60.0, ankle: 20.0}         # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1000.0            # N m/rad: torso pitch held upright through the loaded hips
+    torso_kp: 1000.0            # N m/rad
     torso_kd: 90.0              # N m s/rad
-    swing_velocity_gain: 0.3    # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
+    swing_velocity_gain: 0.3    # rad per m/s
+    double_support_lead: 0.2    # the leading leg takes the torso once it carries 20 % of the load
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
   kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad
