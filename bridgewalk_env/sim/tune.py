@@ -22,7 +22,7 @@ __all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "vector_from_gains"
 GAIN_NAMES = ("kp_hip", "kp_knee", "kp_ankle", "kd_hip", "kd_knee", "kd_ankle",
               "torso_kp", "torso_kd", "swing_velocity_gain")
 #: search box: N m/rad, N m s/rad, N m/rad, N m s/rad, rad/(m/s)
-GAIN_BOUNDS = ((100, 1500), (100, 1500), (50, 1000), (5, 120), (5, 120), (2, 60),
+GAIN_BOUNDS = ((100, 4000), (100, 4000), (50, 2000), (5, 120), (5, 120), (2, 60),
                (0, 1500), (0, 150), (0, 0.6))
 
 

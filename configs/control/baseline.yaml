@@ -20,15 +20,17 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch, hand gains (not tuned) for plan p2 on the heel-pad contact with double
-  # support by roles: 30 footsteps at 1.06 m/s, 0.62 m, 10/11 starts (tools/walker_load/README.md)
-  kp: {hip: 3000.0, knee: 3000.0, ankle: 1500.0}   # N m/rad
-  kd: {hip: 60.0, knee: 60.0, ankle: 20.0}         # N m s/rad
+  # walker-load branch: plan p2 on the heel-pad contact, double support by roles (theta 0.2);
+  # `bash tools/walker_load/tune.sh 10` (graded, 5 perturbed starts, 20 footsteps, 10 generations,
+  # from the hand gains Kp 3000/3000/1500, Kd 60/60/20, torso 1000/90, c_v 0.3; the box widened
+  # to Kp 4000): robustness 0.061 -> 0.326, 557 s on two cores
+  kp: {hip: 382.6815, knee: 3911.8187, ankle: 1457.8179}   # N m/rad
+  kd: {hip: 115.2488, knee: 68.3409, ankle: 9.3540}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1000.0            # N m/rad
-    torso_kd: 90.0              # N m s/rad
-    swing_velocity_gain: 0.3    # rad per m/s
+    torso_kp: 785.0725         # N m/rad
+    torso_kd: 111.2234          # N m s/rad
+    swing_velocity_gain: 0.1092 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries 20 % of the load
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
