@@ -166,9 +166,11 @@ def render(reports: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
     return HEAD + "\n".join(lines) + "\n" + TAIL
 
 
-def load_reports(paths: Sequence[str] = REPORTS) -> list[tuple[str, dict[str, Any]]]:
-    """The reports that exist among ``paths`` (relative to ROOT), parsed."""
-    return [(p, json.loads((ROOT / p).read_text())) for p in paths if (ROOT / p).is_file()]
+def load_reports(paths: Sequence[str] = REPORTS, root: Path = ROOT) -> list[tuple[str, dict[str, Any]]]:
+    """The reports that exist among ``paths`` (relative to ``root``: the checkout this module
+    sits in by default; a test passes its own checkout, since an installed ``agents`` lives
+    in site-packages), parsed."""
+    return [(p, json.loads((root / p).read_text())) for p in paths if (root / p).is_file()]
 
 
 def main(argv: list[str] | None = None) -> int:

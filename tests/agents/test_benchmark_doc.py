@@ -2,18 +2,25 @@
 
 import copy
 import json
+from pathlib import Path
 
 from agents import benchmark
 
+#: this checkout (the installed ``agents`` may live in site-packages, away from docs/)
+ROOT = Path(__file__).resolve().parents[2]
+
 
 def test_the_page_is_the_generators_output():
-    text = benchmark.render(benchmark.load_reports())
-    assert benchmark.DOC.read_text(encoding="utf-8") == text, "docs/benchmark.md is stale: python -m agents.benchmark"
+    reports = benchmark.load_reports(root=ROOT)
+    assert reports, "no report file found under the checkout"
+    text = benchmark.render(reports)
+    page = (ROOT / "docs" / "benchmark.md").read_text(encoding="utf-8")
+    assert page == text, "docs/benchmark.md is stale: python -m agents.benchmark"
 
 
 def test_the_page_follows_the_report():
     """A changed report changes the page (so the comparison above can fail), and every row is there."""
-    reports = benchmark.load_reports()
+    reports = benchmark.load_reports(root=ROOT)
     text = benchmark.render(reports)
     for label, _ in benchmark.ROWS:
         assert f"| {label} |" in text
