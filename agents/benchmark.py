@@ -55,13 +55,14 @@ def _with_protocol_keys(entry: Mapping[str, Any], threshold: float) -> dict[str,
     return entry
 
 
-def controller_rows(reports: Sequence[tuple[str, Mapping[str, Any]]]) -> dict[str, dict[str, Any]]:
-    """``{algo: {"entry": controller entry with the protocol keys, "report": path, "settings": ...}}``."""
+def controller_rows(reports: Sequence[tuple[str, Mapping[str, Any]]], root: Path = ROOT) -> dict[str, dict[str, Any]]:
+    """``{algo: {"entry": controller entry with the protocol keys, "report": path, "settings": ...}}``
+    (report paths relative to ``root``, where a learned controller's model file is looked up)."""
     found: dict[str, dict[str, Any]] = {}
     for rel, report in reports:
         settings = report.get("settings", {})
         for name, entry in report.get("controllers", {}).items():
-            algo = _algo_of(name, (ROOT / rel).parent, report)
+            algo = _algo_of(name, (root / rel).parent, report)
             if algo is None or algo in found:
                 continue
             found[algo] = {"entry": _with_protocol_keys(entry, float(settings.get("threshold", 0.9))),
@@ -157,9 +158,9 @@ over episodes, not seeds).
 """
 
 
-def render(reports: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
+def render(reports: Sequence[tuple[str, Mapping[str, Any]]], root: Path = ROOT) -> str:
     """The page for ``[(path from ROOT, report dict), …]``."""
-    found = controller_rows(reports)
+    found = controller_rows(reports, root)
     lines = ["| controller | training seeds | critical compliance (IQM) | 95 % interval | critical f1 (Hz) | "
              "95 % interval | interval over | report |", "|---|---|---|---|---|---|---|---|"]
     lines += [_row(label, algo, found) for label, algo in ROWS]

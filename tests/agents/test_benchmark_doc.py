@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_the_page_is_the_generators_output():
     reports = benchmark.load_reports(root=ROOT)
     assert reports, "no report file found under the checkout"
-    text = benchmark.render(reports)
+    text = benchmark.render(reports, root=ROOT)
     page = (ROOT / "docs" / "benchmark.md").read_text(encoding="utf-8")
     assert page == text, "docs/benchmark.md is stale: python -m agents.benchmark"
 
@@ -21,7 +21,7 @@ def test_the_page_is_the_generators_output():
 def test_the_page_follows_the_report():
     """A changed report changes the page (so the comparison above can fail), and every row is there."""
     reports = benchmark.load_reports(root=ROOT)
-    text = benchmark.render(reports)
+    text = benchmark.render(reports, root=ROOT)
     for label, _ in benchmark.ROWS:
         assert f"| {label} |" in text
     assert text.count("no results yet") == 2  # SAC, TD3 until their seeds are trained
@@ -29,7 +29,7 @@ def test_the_page_follows_the_report():
     base = changed[0][1]["controllers"]["baseline"]
     base["critical_compliance"] = 12.5
     base.pop("critical_compliance_ci95", None)
-    assert "**12.5**" in benchmark.render(changed) and "**12.5**" not in text
+    assert "**12.5**" in benchmark.render(changed, root=ROOT) and "**12.5**" not in text
 
 
 def test_seeds_fill_a_row(tmp_path, monkeypatch):
