@@ -306,13 +306,12 @@ def critical_rate_interval(compliances, successes, n_episodes, threshold: float 
     c, k, n = c[order], k[order], n[order]
     samples = tuple(np.r_[np.ones(int(ki)), np.zeros(int(ni - ki))] for ki, ni in zip(k, n))
 
-    def statistic(*xs, axis=-1):
-        ok = np.stack([x.mean(axis=axis) for x in xs]) >= threshold  # (m, ...)
-        first = np.argmin(ok, axis=0)
-        return np.where(ok.all(axis=0), c[-1], np.where(first == 0, 0.0, c[np.maximum(first - 1, 0)]))
+    def statistic(*xs):  # the searches' rule on the resampled rates (0.0: below the range)
+        critical = critical_from_rates(c, [x.mean() for x in xs], threshold)[1]
+        return 0.0 if critical is None else critical
 
     res = stats.bootstrap(samples, statistic, n_resamples=int(n_resamples), confidence_level=confidence,
-                          method="percentile", vectorized=True, random_state=np.random.default_rng(seed))
+                          method="percentile", vectorized=False, random_state=np.random.default_rng(seed))
     dist = res.bootstrap_distribution
     alpha = (1.0 - confidence) / 2.0
     low = float(np.quantile(dist, alpha, method="lower"))

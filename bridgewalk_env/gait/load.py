@@ -340,13 +340,14 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     feet = feet.reshape(-1, w, 2, 2).mean(axis=1)
     loaded = feet_loaded(feet, weight)
     extra, deviations = 0, []
+    if reference is not None:
+        pct, ref = (np.asarray(v, dtype=float) for v in reference)
     for f in (0, 1):
         for a, b in _runs(loaded[:, f]):
             if a > 0 and b < loaded.shape[0]:
                 fy = feet[a:b, f, 1] / weight
                 extra += max(0, force_shape(fy)["n_maxima"] - 2)
                 if reference is not None:
-                    pct, ref = (np.asarray(v, dtype=float) for v in reference)
                     walked = np.interp(pct, np.linspace(0.0, 100.0, fy.size), fy)
                     deviations.append(float(np.sqrt(np.mean((walked - ref) ** 2))))
     tm = t[:n:w]
@@ -390,7 +391,7 @@ PERSON_BANDS: dict[str, tuple[float, float]] = {
 
 def person_measures(report: GaitLoadReport) -> dict[str, float]:
     """The measures :data:`PERSON_BANDS` bounds, from a :func:`gait_load` report: means over
-    the strides; each double support (initial and terminal) and each joint's coverage
+    the strides (the local maxima: the most of any stance); each double support (initial and terminal) and each joint's coverage
     enter separately, as ``double_support_initial`` / ``_terminal`` and ``coverage_<joint>``."""
     fs, tf = report.force_shape, report.total_force
     out = {"stance_fraction": report.stance_fraction["mean"],
