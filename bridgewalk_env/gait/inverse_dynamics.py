@@ -21,7 +21,7 @@ from ..dynamics import integrator as K
 from ..dynamics.body_sim import DEFAULT_DT
 from ..dynamics.events import MIN_SWING_TIME, detect_heel_strikes, feet_loaded, lift_offs
 from .kernels import contact_trajectory, run_prescribed
-from .load import plan_load_measures
+from .load import cop_backward_travel, plan_load_measures
 from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
@@ -200,8 +200,11 @@ class CostWeights:
     the plan's right-leg joint angles over the stride (0 % = its first planned touchdown,
     ``GaitPlan.touchdowns[0]``) lie outside people's mean ± 1 SD (Fukuchi 2018), in SDs:
     the RMS over the stride and the three joints of max(0, |ψ − mean| / SD − 1) (a band of
-    ± 1 SD leaves a margin inside the ± 2 SD band the walk is judged against). Judge
-    whole strides (``footsteps`` even).
+    ± 1 SD leaves a margin inside the ± 2 SD band the walk is judged against).
+    ``rolling`` (m⁻¹) on how far the loaded feet's centres of pressure move backwards per
+    footstep (:func:`bridgewalk_env.gait.load.cop_backward_travel`; a person's rolls from
+    heel to toe, a foot rocking heel ↔ toe inside a stance does not, and each reversal is
+    a hump in its force). Judge whole strides (``footsteps`` even).
     """
 
     c: float = 10.0
@@ -225,6 +228,7 @@ class CostWeights:
     bob_bumps: float = 0.0
     grf_shape: float = 0.0
     angles: float = 0.0
+    rolling: float = 0.0
     footsteps: int = 2
 
     def __post_init__(self) -> None:
@@ -300,7 +304,7 @@ SUPPORT_MIN = 0.3
 FAIL_COST = 1e6  # a diverged or fallen footstep: large and finite, so DE keeps going
 
 
-LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps", "grf_shape", "angles")
+LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps", "grf_shape", "angles", "rolling")
 
 
 def normative_angle_excess(plan: GaitPlan) -> float:
@@ -317,7 +321,7 @@ def normative_angle_excess(plan: GaitPlan) -> float:
     return float(np.sqrt(np.mean(z**2)))
 
 
-def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict) -> dict[str, float]:
+def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict, pos: np.ndarray) -> dict[str, float]:
     """The load-of-a-person terms of J (:class:`CostWeights`); all 0.0 without their weights."""
     if not any(getattr(weights, k) > 0 for k in LOAD_TERMS):
         return dict.fromkeys(LOAD_TERMS, 0.0)
@@ -337,6 +341,8 @@ def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict
         "bob_bumps": (weights.bob_bumps * m["extra_bumps"]) ** 2,
         "grf_shape": (weights.grf_shape * m["force_deviation"]) ** 2,
         "angles": (weights.angles * normative_angle_excess(plan)) ** 2 if weights.angles > 0 else 0.0,
+        "rolling": (weights.rolling * cop_backward_travel(sim["t"], pos, sim["grf"], body.weight, plan.step_time,
+                                                          weights.footsteps)) ** 2 if weights.rolling > 0 else 0.0,
     }
 
 
@@ -397,7 +403,7 @@ def footstep_cost(plan: GaitPlan, body: HumanBody, weights: CostWeights = CostWe
     terms["clearance"] = (weights.clearance * _clearance_deficit(pos, sim["grf"], body.weight, dt)) ** 2
     u_rms = np.sqrt(np.mean(sim["u"] ** 2))
     terms["torque"] = weights.torque * u_rms / (body.weight * body.config.leg_length)
-    terms.update(_load_terms(plan, body, weights, sim))
+    terms.update(_load_terms(plan, body, weights, sim, pos))
     total = float(sum(terms.values()))
     fell = abs(q[:, 2]).max() > np.pi / 4
     if fell or not np.isfinite(total):

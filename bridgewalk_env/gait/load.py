@@ -38,7 +38,7 @@ from .harmonics import fit_harmonics
 
 __all__ = ["PEAK_PROMINENCE", "BOB_PROMINENCE", "Stride", "strides", "stance_profiles", "force_shape",
            "kerr_dlf1", "young_dlf", "band_coverage", "stride_angles", "GaitLoadReport", "gait_load", "DLF_MAX",
-           "BOB_RANGE", "plan_load_measures"]
+           "BOB_RANGE", "plan_load_measures", "cop_backward_travel"]
 
 #: smallest prominence of a local maximum of a foot's vertical force that counts, BW
 #: (below it: the 10-ms sampling's wiggle, not a hump)
@@ -366,6 +366,50 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
             "extra_bumps": float(bumps) / footsteps,
             "force_deviation": (float(np.mean(deviations)) if deviations else 1.0) if reference is not None else math.nan}
 
+
+
+def cop_backward_travel(t, pos, grf_points, weight: float, step_time: float, footsteps: int,
+                        mean_window: float = 0.01) -> float:
+    """How far each loaded foot's centre of pressure moves backwards, m per footstep.
+
+    A person's centre of pressure progresses from the heel to the toe over a stance
+    (Perry & Burnfield 2010; the roll-over shape of Hansen, Childress & Knox 2004); a foot
+    that rocks heel ↔ toe inside one stance sends it back and forth, and every reversal
+    is a hump in that foot's vertical force. Over whole footsteps from the start
+    (``footsteps`` × ``step_time``), on ``mean_window`` means, per foot while it is loaded
+    (:func:`bridgewalk_env.dynamics.events.feet_loaded`): x_cop = Σ x_c F_y,c / Σ F_y,c over
+    its contact points, and the travel is Σ max(0, −Δx_cop) over the consecutive loaded
+    means of each stance; the sum over the feet and stances divided by ``footsteps``.
+
+    Parameters
+    ----------
+    t : (n + 1,) array
+        s, uniform.
+    pos : (n + 1, 4, 2) array
+        Contact-point positions (heel_r, toe_r, heel_l, toe_l) × (x, y), m.
+    grf_points : (n, 4, 2) array
+        Force of the surface on each contact point over each step, N.
+    weight : float
+        N.
+    step_time, footsteps
+        The plan's footstep duration (s) and how many are judged.
+    mean_window : float
+        s.
+    """
+    t, pos, g = (np.asarray(a, dtype=float) for a in (t, pos, grf_points))
+    dt = t[1] - t[0]
+    w = max(1, int(round(mean_window / dt)))
+    n = int(round(footsteps * step_time / dt)) // w * w
+    means = g[:n].reshape(-1, w, 4, 2).mean(axis=1)  # (m, point, Fx/Fy)
+    loaded = feet_loaded(means, weight)
+    load = means[:, :, 1].reshape(-1, 2, 2).sum(axis=2)  # (m, foot)
+    moment = (pos[:n, :, 0] * g[:n, :, 1]).reshape(-1, w, 2, 2).mean(axis=1)  # (m, foot, point)
+    travel = 0.0
+    for f in (0, 1):
+        for a, b in _runs(loaded[:, f]):
+            x = moment[a:b, f].sum(axis=1) / load[a:b, f]
+            travel += float(np.maximum(0.0, -np.diff(x)).sum())
+    return travel / footsteps
 
 #: the load of a person, as issue 15's acceptance states it (normal walking, closed loop,
 #: after the start-up; sources in ``docs/gait.md``): (low, high) per measure of

@@ -188,18 +188,53 @@ def test_plan_load_measures_of_a_known_walk():
     assert m2["bob_deviation"] == pytest.approx(0.01, abs=1e-4)
 
 
+def _rolling_record(share):
+    """The synthetic walk with each foot's force split heel / toe as 1 − share(u) / share(u)
+    over its stance (u in [0, 1]); heel at x = 0 and toe at x = 0.2 m, still."""
+    t, q, g = _points_record(stance=0.62, n_strides=2)
+    stride_time, stance = 1.1, 0.62
+    for f in (0, 1):
+        phase = ((t[:-1] - (0.5 - 0.5 * f) * stride_time) % stride_time) / stride_time
+        u = np.clip(phase / stance, 0.0, 1.0)
+        force = g[:, 2 * f, 1] + g[:, 2 * f + 1, 1]
+        g[:, 2 * f, 1], g[:, 2 * f + 1, 1] = (1.0 - share(u)) * force, share(u) * force
+    pos = np.zeros((t.size, 4, 2))
+    pos[:, 1::2, 0] = 0.2
+    return t, pos, g
+
+
+def test_cop_backward_travel_of_a_rolling_and_of_a_rocking_foot():
+    from bridgewalk_env.gait.load import cop_backward_travel
+
+    # heel to toe once per stance: no backward travel
+    t, pos, g = _rolling_record(lambda u: u)
+    assert cop_backward_travel(t, pos, g, W, 0.55, 4) < 1e-6
+    # heel -> toe -> heel -> toe (share 0 -> 1 -> 0 -> 1 at u = 1/3, 2/3): each stance's centre
+    # of pressure goes back by the whole foot (0.2 m) once, for u in [1/3, 2/3]. Over the 2
+    # strides from t = 0 four stances hold that reversal whole (the right foot's first stance
+    # is past it at t = 0, its last one is cut at u = 0.81): 4 x 0.2 m / 4 footsteps.
+    # 10-ms means miss the turning points by at most (3 pi du)^2 / 4 of the foot, du = 0.0073
+    t, pos, g = _rolling_record(lambda u: 0.5 * (1.0 - np.cos(3.0 * np.pi * u)))
+    assert cop_backward_travel(t, pos, g, W, 0.55, 4) == pytest.approx(0.2, abs=2e-3)
+    # the measure follows the feet: moving the whole record 1 m forward changes nothing
+    pos[:, :, 0] += 1.0
+    assert cop_backward_travel(t, pos, g, W, 0.55, 4) == pytest.approx(0.2, abs=2e-3)
+
+
 def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
     from bridgewalk_env.gait.inverse_dynamics import (LOAD_TERMS, CostWeights, footstep_cost, normative_angle_excess,
                                                       simulate_plan)
     from bridgewalk_env.gait.library import load_gait
-    from bridgewalk_env.gait.load import plan_load_measures
+    from bridgewalk_env.dynamics import integrator as K
+    from bridgewalk_env.gait.kernels import contact_trajectory
+    from bridgewalk_env.gait.load import cop_backward_travel, plan_load_measures
     from bridgewalk_env.human import HumanBody
 
     body, plan = HumanBody.default(), load_gait("normal")
     j0, t0 = footstep_cost(plan, body, details=True)
     assert all(t0[k] == 0.0 for k in LOAD_TERMS)
     w = CostWeights(stance=2.0, double_support=3.0, ripple=0.5, dlf=4.0, bob=50.0, bob_bumps=1.5, grf_shape=2.5,
-                    angles=0.7)
+                    angles=0.7, rolling=3.0)
     j1, t1 = footstep_cost(plan, body, w, details=True)
     sim = simulate_plan(plan, body, 2.0)
     nm = load_normative()
@@ -212,6 +247,10 @@ def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
     assert t1["stance"] == pytest.approx((2.0 * (m["stance_fraction"] - timing["stance_fraction"]["mean"])) ** 2)
     assert t1["ripple"] == pytest.approx((0.5 * m["extra_maxima"]) ** 2)
     assert t1["dlf"] == pytest.approx((4.0 * m["dlf_excess"]) ** 2)
+    pos, vel = np.empty((len(sim["q"]), 4, 2)), np.empty((len(sim["q"]), 4, 2))
+    contact_trajectory(sim["q"], sim["qd"], body.tree, K.new_workspace(), pos, vel)
+    travel = cop_backward_travel(sim["t"], pos, sim["grf"], body.weight, plan.step_time, 2)
+    assert t1["rolling"] == pytest.approx((3.0 * travel) ** 2) and travel > 0.0
     assert j1 == pytest.approx(j0 + sum(t1[k] for k in LOAD_TERMS))
     assert j1 > j0  # today's plan hops: it pays for it
 
