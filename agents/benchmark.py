@@ -55,13 +55,14 @@ def _with_protocol_keys(entry: Mapping[str, Any], threshold: float) -> dict[str,
     return entry
 
 
-def controller_rows(reports: Sequence[tuple[str, Mapping[str, Any]]]) -> dict[str, dict[str, Any]]:
-    """``{algo: {"entry": controller entry with the protocol keys, "report": path, "settings": ...}}``."""
+def controller_rows(reports: Sequence[tuple[str, Mapping[str, Any]]], root: Path = ROOT) -> dict[str, dict[str, Any]]:
+    """``{algo: {"entry": controller entry with the protocol keys, "report": path, "settings": ...}}``
+    (report paths relative to ``root``, where a learned controller's model file is looked up)."""
     found: dict[str, dict[str, Any]] = {}
     for rel, report in reports:
         settings = report.get("settings", {})
         for name, entry in report.get("controllers", {}).items():
-            algo = _algo_of(name, (ROOT / rel).parent, report)
+            algo = _algo_of(name, (root / rel).parent, report)
             if algo is None or algo in found:
                 continue
             found[algo] = {"entry": _with_protocol_keys(entry, float(settings.get("threshold", 0.9))),
@@ -157,18 +158,20 @@ over episodes, not seeds).
 """
 
 
-def render(reports: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
+def render(reports: Sequence[tuple[str, Mapping[str, Any]]], root: Path = ROOT) -> str:
     """The page for ``[(path from ROOT, report dict), …]``."""
-    found = controller_rows(reports)
+    found = controller_rows(reports, root)
     lines = ["| controller | training seeds | critical compliance (IQM) | 95 % interval | critical f1 (Hz) | "
              "95 % interval | interval over | report |", "|---|---|---|---|---|---|---|---|"]
     lines += [_row(label, algo, found) for label, algo in ROWS]
     return HEAD + "\n".join(lines) + "\n" + TAIL
 
 
-def load_reports(paths: Sequence[str] = REPORTS) -> list[tuple[str, dict[str, Any]]]:
-    """The reports that exist among ``paths`` (relative to ROOT), parsed."""
-    return [(p, json.loads((ROOT / p).read_text())) for p in paths if (ROOT / p).is_file()]
+def load_reports(paths: Sequence[str] = REPORTS, root: Path = ROOT) -> list[tuple[str, dict[str, Any]]]:
+    """The reports that exist among ``paths`` (relative to ``root``: the checkout this module
+    sits in by default; a test passes its own checkout, since an installed ``agents`` lives
+    in site-packages), parsed."""
+    return [(p, json.loads((root / p).read_text())) for p in paths if (root / p).is_file()]
 
 
 def main(argv: list[str] | None = None) -> int:
