@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 from scipy.signal import find_peaks
 
-from ..dynamics.events import detect_heel_strikes, feet_loaded
+from ..dynamics.events import MIN_SWING_TIME, detect_heel_strikes, feet_loaded
 from .harmonics import fit_harmonics
 
 __all__ = ["PEAK_PROMINENCE", "BOB_PROMINENCE", "Stride", "strides", "stance_profiles", "force_shape",
@@ -379,7 +379,10 @@ def cop_backward_travel(t, pos, grf_points, weight: float, step_time: float, foo
     (``footsteps`` × ``step_time``), on ``mean_window`` means, per foot while it is loaded
     (:func:`bridgewalk_env.dynamics.events.feet_loaded`): x_cop = Σ x_c F_y,c / Σ F_y,c over
     its contact points, and the travel is Σ max(0, −Δx_cop) over the consecutive loaded
-    means of each stance; the sum over the feet and stances divided by ``footsteps``.
+    means of each stance; the sum over the feet and stances divided by ``footsteps``. A
+    stance runs from a landing to the lift-off of a swing: an unloading shorter than
+    :data:`~bridgewalk_env.dynamics.events.MIN_SWING_TIME` (a foot that hops off its toe
+    and lands back on its heel) stays inside it, so the jump back across it counts.
 
     Parameters
     ----------
@@ -404,11 +407,15 @@ def cop_backward_travel(t, pos, grf_points, weight: float, step_time: float, foo
     loaded = feet_loaded(means, weight)
     load = means[:, :, 1].reshape(-1, 2, 2).sum(axis=2)  # (m, foot)
     moment = (pos[:n, :, 0] * g[:n, :, 1]).reshape(-1, w, 2, 2).mean(axis=1)  # (m, foot, point)
+    gap = MIN_SWING_TIME / (w * dt)  # means: an unloading shorter than a swing is inside the stance
     travel = 0.0
     for f in (0, 1):
-        for a, b in _runs(loaded[:, f]):
-            x = moment[a:b, f].sum(axis=1) / load[a:b, f]
-            travel += float(np.maximum(0.0, -np.diff(x)).sum())
+        idx = np.flatnonzero(loaded[:, f])
+        if idx.size < 2:
+            continue
+        x = moment[idx, f].sum(axis=1) / load[idx, f]
+        same_stance = np.diff(idx) < gap
+        travel += float((np.maximum(0.0, -np.diff(x)) * same_stance).sum())
     return travel / footsteps
 
 #: the load of a person, as issue 15's acceptance states it (normal walking, closed loop,

@@ -219,6 +219,18 @@ def test_cop_backward_travel_of_a_rolling_and_of_a_rocking_foot():
     # the measure follows the feet: moving the whole record 1 m forward changes nothing
     pos[:, :, 0] += 1.0
     assert cop_backward_travel(t, pos, g, W, 0.55, 4) == pytest.approx(0.2, abs=2e-3)
+    # a foot that hops off its toe for 50 ms (shorter than a swing) in mid-stance and lands
+    # back on its heel still rolls backwards by the whole foot; a real swing is not counted
+    t, pos, g = _rolling_record(lambda u: np.where(u < 0.5, 2.0 * u, 2.0 * u - 1.0))
+    phase = ((t[:-1] - 0.5 * 1.1) % 1.1) / 1.1 / 0.62  # the right foot's u
+    g[np.abs(phase - 0.5) < 0.025 / (0.62 * 1.1), :2, 1] = 0.0
+    hop = cop_backward_travel(t, pos, g, W, 0.55, 4)
+    # each foot holds the mid-stance jump toe -> heel (0.2 m) in 2 of its stances; the right
+    # foot's is cut to the loaded ends of the gap, u = 0.5 ± du (du = 25 ms of its 0.682-s
+    # stance): 0.2 (1 − 4 du). Without the gap rule that foot would count nothing (0.1).
+    # 10-ms means place each end to within one sample (0.0147 of the stance: ±0.006 m a jump)
+    du = 0.025 / (0.62 * 1.1)
+    assert hop == pytest.approx((2 * 0.2 * (1 - 4 * du) + 2 * 0.2) / 4, abs=0.01)
 
 
 def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
