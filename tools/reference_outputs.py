@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
+from pathlib import Path
 import time
 
 import numpy as np
@@ -130,11 +131,28 @@ def compare(a: str, b: str) -> int:
     return 1 if bad else 0
 
 
-if __name__ == "__main__":
-    if sys.argv[1] == "--compare":
-        sys.exit(compare(sys.argv[2], sys.argv[3]))
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(description="reference outputs for a change that must not alter any number")
+    p.add_argument("out", nargs="?", help="write the record here (a .json file that does not exist yet)")
+    p.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="compare two records")
+    args = p.parse_args(argv)
+    if args.compare:
+        return compare(*args.compare)
+    if not args.out or not args.out.endswith(".json"):
+        p.error(f"OUT must be a .json path, got {args.out!r}")
+    if Path(args.out).exists():
+        p.error(f"{args.out} exists; remove it first")
     t0 = time.time()
     res = record()
     res["_meta"] = {"wall_s": time.time() - t0}
-    json.dump(res, open(sys.argv[1], "w"), indent=1, sort_keys=True)
+    tmp = Path(args.out + ".part")
+    tmp.write_text(json.dumps(res, indent=1, sort_keys=True))
+    tmp.replace(args.out)  # nothing half-written under OUT
     print(f"{len(res) - 1} entries in {time.time() - t0:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
