@@ -72,6 +72,15 @@ class GaitTemplate:
     hip_lead : float or None
         Hip x at phase 0 ahead of the right foothold, in step lengths (None: the gait's
         default, see :func:`_hip_offset`).
+    pad_compression : bool
+        Sink each stance foot into the ground by the depth its share of the body's load
+        presses its contact springs (:func:`_sole_depth`), so that the planned kinematics
+        and the vertical forces agree: the load is M (g + ÿ_hip) of the template's own
+        hip-height curve, shared between the feet by a smoothstep over each double support
+        (:func:`_stance_shares`). Without it the feet sit on the surface and, walked by
+        inverse dynamics on a soft heel pad, the body finds its own sinking: the leg
+        lengths differ by millimetres that decide each foot's load, and the body rings on
+        its pads (≈ 5 Hz at 80 kN/m per foot).
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -88,6 +97,7 @@ class GaitTemplate:
     speed_swing: float = 0.0
     slow_phase: float = 0.0
     hip_lead: float | None = None
+    pad_compression: bool = False
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -108,7 +118,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
-                       cfg.speed_swing, cfg.slow_phase, cfg.hip_lead)
+                       cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -136,6 +146,7 @@ class _TemplateConfig:
     speed_swing: float = 0.0
     slow_phase: float = 0.0
     hip_lead: float | None = None
+    pad_compression: bool = False
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -250,9 +261,10 @@ def _leg_ik(hip, ankle, l1, l2):
     return alpha + beta, alpha - gamma
 
 
-def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: int = 400):
+def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: int = 400,
+                    step_time: float | None = None):
     """Joint angles of the template over one stride (in stride phase: the step time only
-    scales the clock, so it is not needed here).
+    scales the clock; it is needed only with ``tpl.pad_compression``, for the load).
 
     Returns
     -------
@@ -271,8 +283,39 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
                  for sh in (0.0, 0.5)]
     x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
-    y_hip = np.full(n, np.inf)
-    for (ankle, _), st in zip(feet, in_stance):
+    y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach)
+    if tpl.pad_compression:
+        if step_time is None:
+            raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_hip))")
+        shares = _stance_shares(tpl, tau)
+        length = cfg.toe[0] - cfg.heel[0]
+        omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
+        for _ in range(PAD_ITERATIONS):  # the depths lower the hip curve a little: repeat
+            ydd = np.fft.irfft(-(omega**2) * np.fft.rfft(y_hip), n)
+            load = body.total_mass * (body.gravity + ydd)  # (n,) N, the body's vertical load
+            lowered = [ankle - np.column_stack([np.zeros(n),
+                                                _sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)])
+                       for f, (ankle, pitch) in enumerate(feet)]
+            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach)
+        feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
+    hip = np.column_stack([x_hip, y_hip])
+    ankle, pitch = feet[0]
+    th, sh = _leg_ik(hip, ankle, l1, l2)
+    psi = np.column_stack([th, sh - th, pitch - sh])
+    return tau, psi, hip
+
+
+#: passes of the pad-compression loop (depths from the hip curve, the hip curve from the
+#: lowered feet)
+PAD_ITERATIONS = 3
+
+
+def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):
+    """The hip height (n,) over the stride: the highest the stance legs reach (knees flexed
+    by the stance-knee angle), smoothed to its low harmonics, its bob scaled, then lowered
+    until every stance leg reaches."""
+    y_hip = np.full(len(x_hip), np.inf)
+    for ankle, st in zip(ankles, in_stance):
         dx = x_hip - ankle[:, 0]
         y = ankle[:, 1] + np.sqrt(np.maximum(reach**2 - dx**2, 1e-6))
         y_hip = np.where(st, np.minimum(y_hip, y), y_hip)
@@ -281,14 +324,42 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     spec = np.fft.rfft(y_hip)
     keep = tpl.hip_harmonics if tpl.hip_harmonics is not None else HIP_HARMONICS_PER_SWING * len(tpl.swings)
     spec[keep + 1:] = 0.0
-    smooth = np.fft.irfft(spec, n)
+    smooth = np.fft.irfft(spec, len(x_hip))
     smooth = smooth.mean() + tpl.bob_scale * (smooth - smooth.mean())
-    y_hip = smooth - max(0.0, float(np.max(smooth - y_hip)))
-    hip = np.column_stack([x_hip, y_hip])
-    ankle, pitch = feet[0]
-    th, sh = _leg_ik(hip, ankle, l1, l2)
-    psi = np.column_stack([th, sh - th, pitch - sh])
-    return tau, psi, hip
+    return smooth - max(0.0, float(np.max(smooth - y_hip)))
+
+
+def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
+    """(n, 2) share of the body's vertical load on the right and the left foot over the
+    stride phases tau: 1 on a foot alone in stance, 0 in swing, and over each double
+    support a smoothstep from the trailing foot to the leading one (the foot that landed
+    last), from its landing to the trailing foot's lift-off."""
+    n = len(tau)
+    stance = np.zeros((n, 2), dtype=bool)
+    since, until = np.zeros((n, 2)), np.zeros((n, 2))
+    for f, shift in enumerate((0.0, 0.5)):
+        for i, t in enumerate(np.mod(tau + shift, 1.0)):
+            stance[i, f] = not any(s0 < t < s1 for (s0, s1, _) in tpl.swings)
+            since[i, f] = _since_landing(tpl, t)
+            until[i, f] = min(((s0 - t) % 1.0) for (s0, _, _) in tpl.swings)
+    share = stance.astype(float)
+    for i in np.flatnonzero(stance[:, 0] & stance[:, 1]):
+        lead = int(since[i, 1] < since[i, 0])
+        span = since[i, lead] + until[i, 1 - lead]
+        share[i, lead] = _smooth(since[i, lead] / span) if span > 0 else 0.5
+        share[i, 1 - lead] = 1.0 - share[i, lead]
+    return share
+
+
+def _sole_depth(load, pitch, stiffness: float, length: float):
+    """Depth (n,) of a foot's lowest contact point below the surface under ``load`` (n,) N,
+    the foot pitched by ``pitch`` (n,) rad, its heel and toe points ``length`` (m) apart,
+    each a spring of ``stiffness`` (N/m): the lowest point alone while load / k is less
+    than the other point's height above it (length·|sin pitch|), both beyond (the static
+    deflection; the damper carries nothing at rest)."""
+    lift = length * np.abs(np.sin(pitch))
+    single = load / stiffness
+    return np.where(single <= lift, single, 0.5 * (single + lift))
 
 
 def _hip_x(tpl: GaitTemplate, tau: np.ndarray, a: float) -> np.ndarray:
@@ -355,7 +426,7 @@ def template_plan(name: str, body: HumanBody, path=None):
 
     tpl, st = load_template(name, path)
     n_fine = 40 * st["n_points"]
-    tau, psi, hip = template_angles(tpl, body, st["step_length"], n_fine)
+    tau, psi, hip = template_angles(tpl, body, st["step_length"], n_fine, st["step_time"])
     stride = 2 * st["step_time"]
     points = fit_supporting_points(tau, psi, st["n_points"], stride)
     phases = np.arange(st["n_points"]) / st["n_points"]
