@@ -290,13 +290,18 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
         shares = _stance_shares(tpl, tau)
         length = cfg.toe[0] - cfg.heel[0]
         omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
+        ankles = [f[0] for f in feet]
         for _ in range(PAD_ITERATIONS):  # the depths lower the hip curve a little: repeat
-            ydd = np.fft.irfft(-(omega**2) * np.fft.rfft(y_hip), n)
+            com_y = y_hip + _com_above_hip(body, np.column_stack([x_hip, y_hip]), ankles, [f[1] for f in feet])
+            spec = np.fft.rfft(com_y)
+            spec[LOAD_HARMONICS + 1:] = 0.0  # the swinging leg's IK is not band-limited
+            ydd = np.fft.irfft(-(omega**2) * spec, n)
             load = body.total_mass * (body.gravity + ydd)  # (n,) N, the body's vertical load
             lowered = [ankle - np.column_stack([np.zeros(n),
                                                 _sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)])
                        for f, (ankle, pitch) in enumerate(feet)]
             y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach)
+            ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
     ankle, pitch = feet[0]
@@ -308,6 +313,23 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
 #: passes of the pad-compression loop (depths from the hip curve, the hip curve from the
 #: lowered feet)
 PAD_ITERATIONS = 3
+#: harmonics per stride of the centre of mass's height kept for the load (≈ 9 Hz at a
+#: 1.1-s stride: walking forces have little above the 4th-5th harmonic of the pace)
+LOAD_HARMONICS = 10
+
+
+def _com_above_hip(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
+    """(n,) height of the whole body's centre of mass above the hip, torso upright, both
+    legs reaching their ankles (the swinging leg's mass moves it by about a centimetre)."""
+    cfg = body.config
+    l1, l2 = cfg.length("thigh"), cfg.length("shank")
+    y2 = cfg.segments.torso.com_fraction * cfg.length("torso")  # torso COM above the hip
+    q = np.zeros((len(hip), 9))
+    q[:, 1] = hip[:, 1] + y2
+    for leg, (ankle, pitch) in enumerate(zip(ankles, pitches)):
+        th, sh = _leg_ik(hip, ankle, l1, l2)
+        q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
+    return np.array([body.center_of_mass(qi)[0][1] for qi in q]) - hip[:, 1]
 
 
 def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):

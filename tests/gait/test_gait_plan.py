@@ -458,3 +458,57 @@ def test_penetration_allowance_follows_the_contact_stiffness(body):
     plan = initial_plan("normal", soft)
     _, t = footstep_cost(plan, soft, CostWeights(), details=True)
     assert t["penetration"] == pytest.approx((100.0 * max(0.0, t["deepest_m"] - penetration_allowance(soft))) ** 2)
+
+
+def test_template_pad_compression_sinks_the_feet_by_their_share_of_the_load(body, tmp_path):
+    """``pad_compression``: the stance feet's contact springs, at the depths the template's
+    own joint angles and hip path put them (the kernel's contact kinematics, not the
+    template's foot geometry), carry M (g + ÿ_COM) of that path between them (COM by the
+    body's own mass distribution, band-limited as the template's load); the shares of the
+    two feet sum to 1, stay in [0, 1] and move without jumps; off, the feet sit on the
+    surface (the shipped template, unchanged)."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import (LOAD_HARMONICS, _sole_depth, _stance_shares, load_template,
+                                              template_angles)
+
+    raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
+    p = tmp_path / "pad.yaml"
+    p.write_text(yaml.safe_dump({**raw, "pad_compression": True}))
+    tpl, st = load_template("normal", p)
+    n = 400
+    with pytest.raises(ValueError, match="step_time"):
+        template_angles(tpl, body, st["step_length"], n)
+    tau, psi, hip = template_angles(tpl, body, st["step_length"], n, st["step_time"])
+    share = _stance_shares(tpl, tau)
+    np.testing.assert_allclose(share.sum(axis=1), 1.0, atol=1e-12)  # stance 0.6: a foot is always down
+    assert share.min() >= 0.0 and share.max() <= 1.0 and np.abs(np.diff(share, axis=0)).max() < 0.05
+    # the whole pose at each phase: torso upright at the hip path, both legs (left = +half a stride)
+    k = body.config.contact.stiffness
+    q = np.zeros((n, 9))
+    q[:, 3:6], q[:, 6:9] = psi, np.roll(psi, -n // 2, axis=0)
+    springs, com = np.zeros(n), np.zeros(n)
+    for i in range(n):
+        hip_now = body.point_position(q[i], "torso", body.tree.pp[1])
+        q[i, :2] = hip[i] - hip_now
+        pos, _ = body.contact_point_states(q[i], np.zeros(9))
+        springs[i] = k * np.maximum(0.0, -pos[:, 1]).sum()
+        com[i] = body.center_of_mass(q[i])[0][1]
+    spec = np.fft.rfft(com)
+    spec[LOAD_HARMONICS + 1:] = 0.0
+    omega = 2 * np.pi * np.fft.rfftfreq(n, d=2 * st["step_time"] / n)
+    load = body.total_mass * (body.gravity + np.fft.irfft(-(omega**2) * spec, n))
+    np.testing.assert_allclose(springs, load, atol=0.02 * body.weight)
+    assert np.ptp(load) > 0.2 * body.weight  # the check means something: the load varies
+    # the depth law: one point while the other is higher than load / k, both beyond; continuous
+    length = 0.2
+    assert _sole_depth(np.array([700.0]), np.array([0.0]), k, length)[0] == pytest.approx(350.0 / k)
+    tilt = np.radians(10.0)
+    assert _sole_depth(np.array([100.0]), np.array([tilt]), k, length)[0] == pytest.approx(100.0 / k)
+    edge = k * length * np.sin(tilt)
+    lo, hi = _sole_depth(np.array([edge * (1 - 1e-9), edge * (1 + 1e-9)]), np.array([tilt, tilt]), k, length)
+    assert hi == pytest.approx(lo, rel=1e-6)
+    # off: the lowest point of each stance foot on the surface, as before
+    tau0, psi0, hip0 = template_angles(load_template("normal")[0], body, st["step_length"], n)
+    assert np.abs(psi0 - psi).max() > 1e-4
