@@ -81,6 +81,14 @@ class GaitTemplate:
         inverse dynamics on a soft heel pad, the body finds its own sinking: the leg
         lengths differ by millimetres that decide each foot's load, and the body rings on
         its pads (≈ 5 Hz at 80 kN/m per foot).
+    force_through_com : bool
+        With ``pad_compression``: the hip's forward motion is not ``speed_swing``'s but the
+        one for which the ground force points at the centre of mass (no moment about it,
+        so an upright torso stays upright): ẍ = (F_y / M)(x − x_cop) / y on the periodic
+        path that advances two step lengths per stride (:func:`_com_x_through_cop`), with
+        the centre of pressure of the feet's point loads at the template's depths. The
+        inverted-pendulum speed change (slowest at mid-stance, braking then propulsion)
+        comes out of it.
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -98,6 +106,7 @@ class GaitTemplate:
     slow_phase: float = 0.0
     hip_lead: float | None = None
     pad_compression: bool = False
+    force_through_com: bool = False
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -118,7 +127,8 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
     tpl = GaitTemplate(tuple(tuple(w) for w in cfg.swings), deg(cfg.heel_pitch_deg), deg(cfg.toe_pitch_deg),
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
-                       cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression))
+                       cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression),
+                       bool(cfg.force_through_com))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -147,6 +157,7 @@ class _TemplateConfig:
     slow_phase: float = 0.0
     hip_lead: float | None = None
     pad_compression: bool = False
+    force_through_com: bool = False
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -170,6 +181,8 @@ class _TemplateConfig:
         check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
         if self.hip_lead is not None:
             check_range("hip_lead", self.hip_lead, -1.0, 1.0)
+        if self.force_through_com and not self.pad_compression:
+            raise ValueError("force_through_com needs pad_compression: true (it uses the feet's loads)")
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
             raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
 
@@ -291,15 +304,27 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
         length = cfg.toe[0] - cfg.heel[0]
         omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
         ankles = [f[0] for f in feet]
-        for _ in range(PAD_ITERATIONS):  # the depths lower the hip curve a little: repeat
-            com_y = y_hip + _com_above_hip(body, np.column_stack([x_hip, y_hip]), ankles, [f[1] for f in feet])
-            spec = np.fft.rfft(com_y)
+        passes = PAD_ITERATIONS * (2 if tpl.force_through_com else 1)
+        for _ in range(passes):  # the depths (and the forward path) move the hip curve a little: repeat
+            com = np.column_stack([x_hip, y_hip]) + _com_from_hip(body, np.column_stack([x_hip, y_hip]), ankles,
+                                                                  [f[1] for f in feet])
+            spec = np.fft.rfft(com[:, 1])
             spec[LOAD_HARMONICS + 1:] = 0.0  # the swinging leg's IK is not band-limited
             ydd = np.fft.irfft(-(omega**2) * spec, n)
             load = body.total_mass * (body.gravity + ydd)  # (n,) N, the body's vertical load
-            lowered = [ankle - np.column_stack([np.zeros(n),
-                                                _sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)])
-                       for f, (ankle, pitch) in enumerate(feet)]
+            depths = [_sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)
+                      for f, (_, pitch) in enumerate(feet)]
+            lowered = [ankle - np.column_stack([np.zeros(n), d]) for (ankle, _), d in zip(feet, depths)]
+            if tpl.force_through_com:
+                cop = _centre_of_pressure(cfg, lowered, [f[1] for f in feet], cfg.contact.stiffness)
+                spin = _angular_momentum(body, np.column_stack([x_hip, y_hip]), lowered, [f[1] for f in feet],
+                                         2.0 * a, 2.0 * step_time)
+                spec = np.fft.rfft(spin)
+                spec[LOAD_HARMONICS + 1:] = 0.0
+                spin_rate = np.fft.irfft(1j * omega * spec, n)  # dL/dt, N m
+                x_com = _com_x_through_cop(load / body.total_mass, cop, com[:, 1], 2.0 * a, 2.0 * step_time,
+                                           spin_rate / (body.total_mass * com[:, 1]))
+                x_hip = x_com - (com[:, 0] - x_hip)
             y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach)
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
@@ -318,18 +343,90 @@ PAD_ITERATIONS = 3
 LOAD_HARMONICS = 10
 
 
-def _com_above_hip(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
-    """(n,) height of the whole body's centre of mass above the hip, torso upright, both
-    legs reaching their ankles (the swinging leg's mass moves it by about a centimetre)."""
+def _com_from_hip(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
+    """(n, 2) position of the whole body's centre of mass relative to the hip, torso
+    upright, both legs reaching their ankles (the swinging leg's mass moves it by about a
+    centimetre)."""
     cfg = body.config
     l1, l2 = cfg.length("thigh"), cfg.length("shank")
     y2 = cfg.segments.torso.com_fraction * cfg.length("torso")  # torso COM above the hip
     q = np.zeros((len(hip), 9))
-    q[:, 1] = hip[:, 1] + y2
+    q[:, 1] = y2
     for leg, (ankle, pitch) in enumerate(zip(ankles, pitches)):
         th, sh = _leg_ik(hip, ankle, l1, l2)
         q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
-    return np.array([body.center_of_mass(qi)[0][1] for qi in q]) - hip[:, 1]
+    return np.array([body.center_of_mass(qi)[0] for qi in q])
+
+
+def _centre_of_pressure(cfg, ankles, pitches, stiffness: float) -> np.ndarray:
+    """(n,) x of the centre of pressure of both feet's heel and toe springs, the ankles at
+    ``ankles`` (n, 2) and the feet pitched by ``pitches`` (n,) (ankle frame points
+    ``cfg.heel`` / ``cfg.toe`` rotated by the pitch; a point below y = 0 pushes with
+    k × its depth)."""
+    moment = force = 0.0
+    for ankle, pitch in zip(ankles, pitches):
+        c, s = np.cos(pitch), np.sin(pitch)
+        for px, py in (cfg.heel, cfg.toe):
+            x = ankle[:, 0] + c * px - s * py
+            f = stiffness * np.maximum(0.0, -(ankle[:, 1] + s * px + c * py))
+            moment, force = moment + f * x, force + f
+    return moment / force
+
+
+def _angular_momentum(body: HumanBody, hip: np.ndarray, ankles, pitches, advance: float,
+                      period: float) -> np.ndarray:
+    """(n,) angular momentum of the whole body about its centre of mass, N m s, over the
+    template's stride (torso upright, legs reaching their ankles; velocities by periodic
+    central differences, the forward position unwrapped by ``advance`` per ``period``)."""
+    cfg = body.config
+    l1, l2 = cfg.length("thigh"), cfg.length("shank")
+    n = len(hip)
+    q = np.zeros((n, 9))
+    q[:, 0] = hip[:, 0]
+    q[:, 1] = hip[:, 1] + cfg.segments.torso.com_fraction * cfg.length("torso")
+    for leg, (ankle, pitch) in enumerate(zip(ankles, pitches)):
+        th, sh = _leg_ik(hip, ankle, l1, l2)
+        q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
+    after, before = np.roll(q, -1, axis=0), np.roll(q, 1, axis=0)
+    after[-1, 0] += advance
+    before[0, 0] -= advance
+    qd = (after - before) / (2.0 * period / n)
+    m, inertia = body.tree.mass, body.tree.inertia
+    spin = np.empty(n)
+    for i in range(n):
+        w = body._kin(q[i], qd[i])
+        r = w["pos"] - m @ w["pos"] / m.sum()
+        v = w["vel"] - m @ w["vel"] / m.sum()
+        spin[i] = float(inertia @ w["phid"] + m @ (r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0]))
+    return spin
+
+
+def _com_x_through_cop(g_eff, cop, height, advance: float, period: float, extra=None) -> np.ndarray:
+    """(n,) forward path of the centre of mass over one stride for which the ground force
+    points at it: ẍ = g_eff (x − x_cop) / height (+ ``extra``, m/s²: the moment the legs'
+    swinging needs, L̇ / (M height)), periodic up to ``advance`` per ``period``
+    (x(t + period) = x(t) + advance). The linear periodic boundary problem on the n uniform
+    samples (central differences), solved directly.
+
+    Parameters
+    ----------
+    g_eff : (n,) array
+        Vertical ground force per body mass, m/s².
+    cop, height : (n,) arrays
+        Centre of pressure x and the centre of mass's height above the ground, m.
+    """
+    n = len(cop)
+    h2 = (period / n) ** 2
+    lam = g_eff / height
+    A = np.zeros((n, n))
+    i = np.arange(n)
+    A[i, i] = -2.0 - h2 * lam
+    A[i, (i + 1) % n] += 1.0
+    A[i, (i - 1) % n] += 1.0
+    b = -h2 * lam * cop + (0.0 if extra is None else h2 * np.asarray(extra))
+    b[0] += advance  # x_{-1} = x_{n-1} - advance
+    b[-1] -= advance  # x_n = x_0 + advance
+    return np.linalg.solve(A, b)
 
 
 def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):
@@ -454,7 +551,10 @@ def template_plan(name: str, body: HumanBody, path=None):
     phases = np.arange(st["n_points"]) / st["n_points"]
     com_above_hip = body.config.segments.torso.com_fraction * body.config.length("torso")
     dy = (hip[1, 1] - hip[-1, 1]) / (2 * stride / n_fine)  # periodic central difference
-    dx = float(_hip_speed(tpl, 0.0, st["step_length"], st["step_time"]))
+    if tpl.force_through_com:  # the hip path's own speed at phase 0 (periodic up to 2 a)
+        dx = (hip[1, 0] - hip[-1, 0] + 2 * st["step_length"]) / (2 * stride / n_fine)
+    else:
+        dx = float(_hip_speed(tpl, 0.0, st["step_length"], st["step_time"]))
     torso = np.array([hip[0, 1] + com_above_hip, 0.0, dx, dy, 0.0])
     touchdowns = tuple(float(s1 % 1.0) for (_, s1, _) in tpl.swings)
     return GaitPlan(name, st["step_time"], phases, points, torso, st["step_length"], touchdowns,

@@ -512,3 +512,81 @@ def test_template_pad_compression_sinks_the_feet_by_their_share_of_the_load(body
     # off: the lowest point of each stance foot on the surface, as before
     tau0, psi0, hip0 = template_angles(load_template("normal")[0], body, st["step_length"], n)
     assert np.abs(psi0 - psi).max() > 1e-4
+
+
+def test_com_path_through_the_centre_of_pressure_closed_forms():
+    """ẍ = λ (x − p) + e, periodic up to the advance: a centre of pressure moving at constant
+    speed is followed exactly (ẍ = 0); a sinusoid about that ramp gives x − ramp =
+    λ A sin ωt / (λ + ω̃²) with ω̃² the central difference's 4 sin²(ωh/2) / h²; a constant
+    extra acceleration e (the legs' spin pushing forward) keeps the COM e / λ behind the
+    ramp. The option needs the feet's loads: without ``pad_compression`` it is refused."""
+    from bridgewalk_env.gait.template import _com_x_through_cop
+
+    n, period, advance, lam = 400, 1.1, 1.1, 12.0
+    t = np.arange(n) * period / n
+    ramp = advance * t / period
+    np.testing.assert_allclose(_com_x_through_cop(np.full(n, lam * 0.9), ramp, np.full(n, 0.9), advance, period),
+                               ramp, atol=1e-12)
+    w, h = 2 * np.pi * 2 / period, period / n
+    w2 = 4 * np.sin(w * h / 2) ** 2 / h**2
+    x = _com_x_through_cop(np.full(n, lam), ramp + 0.03 * np.sin(w * t), np.ones(n), advance, period)
+    np.testing.assert_allclose(x - ramp, lam * 0.03 * np.sin(w * t) / (lam + w2), atol=1e-12)
+    x = _com_x_through_cop(np.full(n, lam), ramp, np.ones(n), advance, period, extra=np.full(n, 0.6))
+    np.testing.assert_allclose(x - ramp, -0.6 / lam, atol=1e-12)  # x'' = 0 = lam (x - p) + e
+
+
+def test_force_through_com_needs_pad_compression(tmp_path):
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import load_template
+
+    raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
+    p = tmp_path / "bad.yaml"
+    p.write_text(yaml.safe_dump({**raw, "force_through_com": True}))
+    with pytest.raises(ValueError, match="force_through_com needs pad_compression"):
+        load_template("normal", p)
+
+
+def test_template_angular_momentum_against_finite_differences(body):
+    """The whole body's angular momentum about its COM over the template's stride against
+    Σ I φ̇ + m (r × v) with every segment's angle, position and velocity taken by finite
+    differences of the poses themselves (not of the joint angles): both are second-order
+    in the step, so their (median) difference falls ≈ 4× when the step halves (the largest
+    sits at the swing path's one kink, τ ≈ 0.95, and shrinks slower)."""
+    from bridgewalk_env.gait.template import _angular_momentum, _foot_path, _leg_ik, load_template
+
+    tpl, st = load_template("normal")
+    a, period = st["step_length"], 2 * st["step_time"]
+    cfg = body.config
+    l1, l2 = cfg.length("thigh"), cfg.length("shank")
+    m = body.tree.mass
+
+    def discrepancy(n):
+        from bridgewalk_env.gait.template import template_angles
+
+        tau, psi, hip = template_angles(tpl, body, a, n)
+        feet = [_foot_path(tpl, tau, body, a), _foot_path(tpl, tau + 0.5, body, a)]
+        feet[1][0][:, 0] -= a
+        spin = _angular_momentum(body, hip, [f[0] for f in feet], [f[1] for f in feet], 2 * a, period)
+        q = np.zeros((n, 9))
+        q[:, 0], q[:, 1] = hip[:, 0], hip[:, 1] + cfg.segments.torso.com_fraction * cfg.length("torso")
+        for leg, (ankle, pitch) in enumerate(feet):
+            th, sh = _leg_ik(hip, ankle, l1, l2)
+            q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
+        kin = [body._kin(qi) for qi in q]
+        pos, phi = np.array([k["pos"] for k in kin]), np.array([k["phi"] for k in kin])
+        dt = period / n
+        expect = []
+        for i in range(1, n - 1):  # inside the stride: no wrap needed
+            v = (pos[i + 1] - pos[i - 1]) / (2 * dt)
+            phid = (phi[i + 1] - phi[i - 1]) / (2 * dt)
+            r, vr = pos[i] - m @ pos[i] / m.sum(), v - m @ v / m.sum()
+            expect.append(body.tree.inertia @ phid + m @ (r[:, 0] * vr[:, 1] - r[:, 1] * vr[:, 0]))
+        d = np.abs(spin[1:-1] - np.array(expect))
+        return d.max(), np.median(d), np.abs(expect).max()
+
+    worst, d1, scale = discrepancy(400)
+    _, d2, _ = discrepancy(800)
+    assert scale > 1.0  # the legs' swing gives the body a real angular momentum, N m s
+    assert worst < 0.01 * scale and d1 < 1e-4 * scale and d2 < d1 / 3.0
