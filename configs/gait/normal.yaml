@@ -23,3 +23,5 @@ bob_scale: 1.5
 # planned heel strike 1.97 -> 1.61 body weights under inverse dynamics
 lift_peak: 0.35
 smooth_descent: true
+pad_compression: true
+force_through_com: true
