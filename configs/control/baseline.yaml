@@ -20,17 +20,18 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: plan p2 on the heel-pad contact, double support by roles (theta 0.2);
-  # `bash tools/walker_load/tune.sh 10` (graded, 5 perturbed starts, 20 footsteps, 10 generations,
-  # from the hand gains Kp 3000/3000/1500, Kd 60/60/20, torso 1000/90, c_v 0.3; the box widened
-  # to Kp 4000): robustness 0.061 -> 0.326, 557 s on two cores
-  kp: {hip: 382.6815, knee: 3911.8187, ankle: 1457.8179}   # N m/rad
-  kd: {hip: 115.2488, knee: 68.3409, ankle: 9.3540}       # N m s/rad
+  # walker-load branch: plan p10 (template with pad_compression and force_through_com, one DE
+  # round) on the heel-pad contact, double support by roles (theta 0.2);
+  # `STARTS=5 STEPS=20 bash tools/walker_load/tune.sh 12` (graded, 5 perturbed starts, 20
+  # footsteps, 12 generations, from p2's gains; box Kp up to 4000): robustness 0.145 -> 0.719,
+  # 370 s on two cores
+  kp: {hip: 427.3104, knee: 3271.3627, ankle: 1725.0730}   # N m/rad
+  kd: {hip: 104.4399, knee: 34.4228, ankle: 31.2591}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 785.0725         # N m/rad
-    torso_kd: 111.2234          # N m s/rad
-    swing_velocity_gain: 0.1092 # rad per m/s
+    torso_kp: 1310.6270         # N m/rad
+    torso_kd: 101.6500          # N m s/rad
+    swing_velocity_gain: 0.0736 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries 20 % of the load
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
