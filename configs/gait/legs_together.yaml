@@ -29,3 +29,5 @@ bob_scale: 2.0
 # the vault): under inverse dynamics the constant-speed template fell within a stride
 speed_swing: 0.2
 slow_phase: 0.94
+pad_compression: true
+force_through_com: true
