@@ -22,16 +22,16 @@
 normal:
   # walker-load branch: plan p10 (template with pad_compression and force_through_com, one DE
   # round) on the heel-pad contact, double support by roles (theta 0.2);
-  # `STARTS=5 STEPS=20 bash tools/walker_load/tune.sh 12` (graded, 5 perturbed starts, 20
-  # footsteps, 12 generations, from p2's gains; box Kp up to 4000): robustness 0.145 -> 0.719,
-  # 370 s on two cores
-  kp: {hip: 427.3104, knee: 3271.3627, ankle: 1725.0730}   # N m/rad
-  kd: {hip: 104.4399, knee: 34.4228, ankle: 31.2591}       # N m s/rad
+  # `STARTS=5 STEPS=20 MAXITER=8 LOAD=--load bash tools/walker_load/tune.sh 14` (graded, with the
+  # load factor: the nominal walk's load against a person's; 5 perturbed starts, 20 footsteps,
+  # 8 generations, from tune12's gains): score 0.615, 733 s on two cores
+  kp: {hip: 358.4517, knee: 3421.8142, ankle: 1760.7101}   # N m/rad
+  kd: {hip: 115.2255, knee: 45.3479, ankle: 27.2566}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1310.6270         # N m/rad
-    torso_kd: 101.6500          # N m s/rad
-    swing_velocity_gain: 0.0736 # rad per m/s
+    torso_kp: 1263.5075         # N m/rad
+    torso_kd: 103.9349          # N m s/rad
+    swing_velocity_gain: 0.0826 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries 20 % of the load
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
