@@ -8,6 +8,8 @@ python evaluate.py --runs runs/ppo_s*                  # the protocol: every see
 python evaluate.py --policy my_policies:zero           # any callable obs (39,) -> action (6,)
 python evaluate.py --model runs/ppo_1/best_model.zip --out results/ppo_1
 python evaluate.py --model runs/ppo_1/model.zip --n-episodes 10 --n-grid 8   # quicker
+python evaluate.py --runs runs/ppo_s* --ray            # one Ray task per controller (pip install ".[ray]")
+python evaluate.py --runs runs/ppo_s* --ray auto       # on the cluster started by `ray start --head`
 
 For each controller: the critical compliance (largest bridge compliance up to which it
 completes >= 90 % of seeded, perturbed crossings: log grid + bisection) and its first
@@ -37,6 +39,8 @@ REPORT_FILES = ("report.json", "report.csv", "report.png")
 
 
 def parser() -> argparse.ArgumentParser:
+    from bridgewalk_env.distributed import add_ray_option
+
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("--model", help=f"SB3 model zip (default: the shipped {PRETRAINED.relative_to(ROOT)})")
@@ -61,13 +65,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2,
                    help="processes, one controller (or seed) each (default: 2; 1: all in this process)")
     p.add_argument("--threads", type=int, default=1, help="torch threads per process (default: 1)")
+    add_ray_option(p, "one Ray task per controller (or seed) instead of --workers processes, the same numbers")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    from dataclasses import asdict
-
     from bridgewalk_env.io import check_output_dir, prepare_output_dir
 
     try:  # refused before anything heavy is imported or loaded
@@ -77,17 +80,33 @@ def main(argv: list[str] | None = None) -> int:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
     from agents.evaluation import MarginSettings
-    from agents.protocol import job_dict, run_jobs
-    from agents.report import controller_entries, write_report
 
     try:
         settings = MarginSettings(c_min=args.c_min, c_max=args.c_max, n_grid=args.n_grid, rel_tol=args.rel_tol,
                                   threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed)
         jobs, env_kwargs, model_path = make_jobs(args)
-        out = output_dir(args, prepare_output_dir)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
+    from contextlib import nullcontext
+
+    from bridgewalk_env.distributed import RAY_ERRORS, ray_session
+
+    try:  # Ray connects (or is refused) before the output folder is made; run_jobs reuses the session
+        with ray_session(args.ray) if args.ray is not None else nullcontext():
+            out = output_dir(args, prepare_output_dir)
+            return _run(args, settings, jobs, env_kwargs, model_path, out)
+    except (ValueError, *RAY_ERRORS) as exc:
+        print(f"evaluate.py: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path: Path | None, out: Path) -> int:
+    """Evaluate the checked jobs and write the report into ``out``; the exit status."""
+    from dataclasses import asdict
+
+    from agents.protocol import job_dict, run_jobs
+    from agents.report import controller_entries, write_report
 
     def done(job, res) -> None:
         crit = res["critical_compliance_lower_bound"]
@@ -96,14 +115,13 @@ def main(argv: list[str] | None = None) -> int:
               f"({res['search']['status']}); rigid {res['rigid']['success_rate']:.2f}, "
               f"10 Hz bridge {res['nominal']['success_rate']:.2f}", flush=True)
 
-    print(f"evaluating {len(jobs)} controller(s) in {min(args.workers, len(jobs))} process(es); the first run "
-          "compiles the physics kernels (~30 s)", flush=True)
-    try:
-        results = run_jobs(jobs, settings, env_kwargs, with_floquet=not args.no_floquet, workers=args.workers,
-                           threads=args.threads, done=done)
-    except ValueError as exc:  # a --policy that answers badly mid-run
-        print(f"evaluate.py: error: {exc}", file=sys.stderr)
-        return 2
+    where = (f"{min(args.workers, len(jobs))} process(es)" if args.ray is None
+             else f"{len(jobs)} Ray task(s) (--ray {args.ray})")
+    print(f"evaluating {len(jobs)} controller(s) in {where}; the first run compiles the physics kernels (~30 s)",
+          flush=True)
+    # a ValueError here (a --policy that answers badly mid-run) is reported by main
+    results = run_jobs(jobs, settings, env_kwargs, with_floquet=not args.no_floquet, workers=args.workers,
+                       threads=args.threads, done=done, ray=args.ray)
     controllers = controller_entries(jobs, results, (settings.c_min, settings.c_max))
     report = write_report(out, controllers, {**asdict(settings), "env_kwargs": env_kwargs},
                           {"model": str(model_path) if model_path else None,

@@ -7,6 +7,8 @@ python train.py --algo ppo                               # the default run (~7 m
 python train.py --algo sac --total-timesteps 200000 --n-envs 8 learning_rate=1e-4
 python train.py --resume runs/ppo_1                      # continue a stopped or killed run
 python train.py --algo ppo --seeds 0 1 2 3 4             # the protocol: runs/ppo_s0 ... runs/ppo_s4
+python train.py --algo ppo --seeds 0 1 2 3 4 --ray       # the same, one Ray task per seed (pip install ".[ray]")
+python train.py --algo ppo --seeds 0 1 2 3 4 --ray auto  # on the cluster started by `ray start --head`
 
 ``key=value`` arguments override hyperparameters of ``configs/agents/<algo>.yaml``
 (dotted keys reach nested ones: ``policy_kwargs.log_std_init=-2``); values are read as
@@ -21,6 +23,7 @@ import sys
 
 def parser() -> argparse.ArgumentParser:
     from agents.factory import ALGOS
+    from bridgewalk_env.distributed import add_ray_option
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
@@ -31,6 +34,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
     p.add_argument("--seeds", type=int, nargs="+", metavar="SEED",
                    help="train one run per seed, LOG_DIR/<algo>_s<SEED> (distinct, >= 0; replaces --seed)")
+    add_ray_option(p, "with --seeds: one Ray task per seed")
     p.add_argument("--overwrite", action="store_true",
                    help="with --seeds: replace existing run directories of those seeds (default: refused)")
     p.add_argument("--device", default="cpu", help="torch device (default: cpu)")
@@ -45,11 +49,17 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    if args.ray is not None and "=" in args.ray:  # a bare --ray took the first key=value override
+        args.overrides.insert(0, args.ray)
+        args.ray = "local"
     from agents.factory import parse_overrides
     from agents.training import TrainArgs, resume, train, train_seeds
+    from bridgewalk_env.distributed import RAY_ERRORS
 
-    progress = sys.stdout.isatty() and not args.no_progress
+    progress = sys.stdout.isatty() and not args.no_progress and args.ray is None
     try:
+        if args.ray is not None and args.seeds is None:
+            raise ValueError("--ray distributes the seeds of --seeds; a single run (or --resume) trains here")
         if args.resume:
             if args.overrides or args.config or args.seeds:
                 raise ValueError("--resume continues a run with its own config; give no overrides, --config or --seeds")
@@ -60,14 +70,14 @@ def main(argv: list[str] | None = None) -> int:
                               overrides=parse_overrides(args.overrides), progress_bar=progress, verbose=args.verbose,
                               threads=args.threads)
             if args.seeds is not None:
-                for run_dir in train_seeds(targs, args.seeds, overwrite=args.overwrite):
+                for run_dir in train_seeds(targs, args.seeds, overwrite=args.overwrite, ray=args.ray):
                     print(f"run directory: {run_dir}", flush=True)
                 return 0
             if args.overwrite:
                 raise ValueError("--overwrite applies to --seeds only (a single run never overwrites: it takes "
                                  "the next free LOG_DIR/<algo>_<k>)")
             run_dir = train(targs)
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError, *RAY_ERRORS) as exc:
         print(f"train.py: error: {exc}", file=sys.stderr)
         return 2
     print(f"run directory: {run_dir}")

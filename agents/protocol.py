@@ -212,16 +212,24 @@ def _run_job_star(args: tuple) -> dict[str, Any]:
 
 def run_jobs(jobs: Sequence[Job], settings, env_kwargs: Mapping[str, Any], with_floquet: bool = True,
              workers: int = 1, threads: int | None = 1,
-             done: Callable[[Job, dict[str, Any]], None] | None = None) -> list[dict[str, Any]]:
-    """:func:`run_job` for every job, in ``workers`` processes (1: here, in order).
+             done: Callable[[Job, dict[str, Any]], None] | None = None,
+             ray: str | None = None) -> list[dict[str, Any]]:
+    """:func:`run_job` for every job, in ``workers`` processes (1: here, in order), or as
+    one Ray task each (``ray``: an address for :func:`bridgewalk_env.distributed.ray_session`,
+    ``"local"``, ``"auto"`` or ``HOST:PORT``; ``workers`` is then unused).
 
     Each job is deterministic and independent of the others, so the results are the same
-    for any ``workers`` (tested); they come back in the order of ``jobs``. ``done(job,
-    result)`` is called as each finishes (progress lines).
+    for any ``workers``, and through Ray (tested); they come back in the order of ``jobs``.
+    ``done(job, result)`` is called as each finishes (progress lines).
     """
     if isinstance(workers, bool) or int(workers) != workers or workers < 1:
         raise ValueError(f"workers must be a positive integer, got {workers!r}")
     args = [(job, settings, dict(env_kwargs), with_floquet, threads) for job in jobs]
+    if ray is not None:
+        from bridgewalk_env.distributed import ray_map, ray_session
+
+        with ray_session(ray):
+            return ray_map(run_job, args, done=None if done is None else lambda i, res: done(jobs[i], res))
     if workers == 1 or len(jobs) == 1:
         out = []
         for job, a in zip(jobs, args):

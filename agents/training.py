@@ -211,24 +211,67 @@ def check_seeds(seeds: Sequence[int], log_dir: str | Path, algo: str, overwrite:
     return dirs
 
 
-def train_seeds(args: TrainArgs, seeds: Sequence[int], overwrite: bool = False) -> list[Path]:
-    """One run per seed, ``<log_dir>/<algo>_s<seed>``, one after the other; returns their directories.
+def train_seeds(args: TrainArgs, seeds: Sequence[int], overwrite: bool = False,
+                ray: str | None = None) -> list[Path]:
+    """One run per seed, ``<log_dir>/<algo>_s<seed>``; returns their directories.
 
     Everything is checked before the first run starts (the seeds and directories by
     :func:`check_seeds`, the hyperparameters by :func:`resolve_hyperparams`); with
     ``overwrite`` an existing run directory is removed just before its seed trains.
+
+    Parameters
+    ----------
+    args : TrainArgs
+        The settings of every run (its ``seed`` is replaced by each seed's).
+    seeds : sequence of int
+        Distinct non-negative training seeds.
+    overwrite : bool
+        Replace existing run directories of these seeds (only run directories of train.py).
+    ray : str, optional
+        None: the seeds train here, one after the other. Else a Ray address
+        (:func:`bridgewalk_env.distributed.ray_session`: ``"local"``, ``"auto"``,
+        ``HOST:PORT``): each seed is one Ray task (one CPU), the same run directory with the
+        same files; an unreachable address is refused after the checks, before any run
+        starts. On a cluster ``log_dir`` must be a folder every node sees at the same path.
     """
     import shutil
     from dataclasses import replace
 
     dirs = check_seeds(seeds, args.log_dir, args.algo, overwrite)
     resolve_hyperparams(args)
-    out = []
-    for seed, run_dir in zip(seeds, dirs):
-        if run_dir.exists():
-            shutil.rmtree(run_dir)
-        out.append(train(replace(args, seed=int(seed)), run_dir=run_dir))
-    return out
+    tasks = [(replace(args, seed=int(seed)), run_dir) for seed, run_dir in zip(seeds, dirs)]
+    if ray is None:
+        out = []
+        for targs, run_dir in tasks:
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+            out.append(train(targs, run_dir=run_dir))
+        return out
+    from bridgewalk_env.distributed import ray_map, ray_session
+
+    with ray_session(ray):
+        for _, run_dir in tasks:
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+        # absolute: a worker's working directory need not be this one; the command line is
+        # this process's, for command.txt and metadata.json
+        command = list(sys.argv)
+        ray_map(_train_remote, [(targs, run_dir.resolve(), command) for targs, run_dir in tasks])
+    missing = [str(d) for d in dirs if not (d / "model.zip").is_file()]
+    if missing:
+        raise ValueError(f"the Ray tasks finished but {', '.join(missing)} hold no model.zip here: on a cluster "
+                         "--log-dir must be a folder every node sees at the same path (a shared file system)")
+    return dirs
+
+
+def _train_remote(args: TrainArgs, run_dir: Path, argv: Sequence[str]) -> Path:
+    """:func:`train` in a Ray worker, recording the driver's command line (``sys.argv``)."""
+    saved = sys.argv
+    sys.argv = list(argv)
+    try:
+        return train(args, run_dir=run_dir)
+    finally:
+        sys.argv = saved
 
 
 def train(args: TrainArgs, run_dir: str | Path | None = None) -> Path:

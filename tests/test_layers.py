@@ -25,6 +25,7 @@ LAYERS = {
     "bridgewalk_env._numba_cache": 0,
     "bridgewalk_env.config": 1,
     "bridgewalk_env.io": 1,
+    "bridgewalk_env.distributed": 1,
     "bridgewalk_env.human": 2,
     "bridgewalk_env.bridge": 2,
     "bridgewalk_env.dynamics": 3,

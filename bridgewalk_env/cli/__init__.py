@@ -32,10 +32,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from bridgewalk_env.distributed import RAY_ERRORS
+
     args = build_parser().parse_args(argv)
     try:
         return int(importlib.import_module(args._module).run(args) or 0)
-    except (ValueError, FileNotFoundError, FloatingPointError) as exc:
+    except (ValueError, FileNotFoundError, FloatingPointError, *RAY_ERRORS) as exc:
         print(f"bridgewalk {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

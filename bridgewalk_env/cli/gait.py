@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import argparse
 import json
+from contextlib import contextmanager
 from pathlib import Path
+
+from bridgewalk_env.distributed import add_ray_option
 
 
 def _de_arguments(p: argparse.ArgumentParser, maxiter: int, popsize: int, seed: int, workers: int, per: str) -> None:
@@ -14,7 +17,10 @@ def _de_arguments(p: argparse.ArgumentParser, maxiter: int, popsize: int, seed: 
     p.add_argument("--maxiter", type=int, default=maxiter, help=f"DE generations (default {maxiter})")
     p.add_argument("--popsize", type=int, default=popsize, help=f"DE population per {per} (default {popsize})")
     p.add_argument("--seed", type=int, default=seed, help=f"DE seed (default {seed})")
-    p.add_argument("--workers", type=int, default=workers, help=f"processes (-1: all cores; default {workers})")
+    p.add_argument("--workers", type=int, default=workers,
+                   help=f"processes (-1: all cores; default {workers}); with --ray those of the Ray pool "
+                        "(-1: one per CPU of the cluster)")
+    add_ray_option(p, "evaluate the population on Ray's multiprocessing Pool")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
 
 
@@ -54,6 +60,21 @@ def run(args: argparse.Namespace) -> int:
     return args._run(args)
 
 
+@contextmanager
+def _de_workers(args: argparse.Namespace):
+    """The ``workers`` of differential evolution: ``--workers`` here, or with ``--ray`` the
+    ``map`` of a Ray pool of ``--workers`` processes (-1: one per CPU of the cluster). Either
+    way DE updates its population once per generation (``updating='deferred'``), so the same
+    seed gives the same result on both (tested)."""
+    if args.ray is None:
+        yield args.workers
+        return
+    from bridgewalk_env.distributed import ray_pool, ray_session
+
+    with ray_session(args.ray), ray_pool(None if args.workers == -1 else args.workers) as pool:
+        yield pool.map
+
+
 def _optimize(args: argparse.Namespace) -> int:
     from bridgewalk_env.gait.library import load_gait, save_gait
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
@@ -66,8 +87,9 @@ def _optimize(args: argparse.Namespace) -> int:
         if start.name != args.gait:
             raise ValueError(f"--start {args.start} is a {start.name!r} gait, not --gait {args.gait!r}")
         previous = start.meta.get("optimisation", {})
-    plan, record = optimize_gait(args.gait, settings=settings, weights=weights, workers=args.workers, start=start,
-                                 previous=previous)
+    with _de_workers(args) as workers:
+        plan, record = optimize_gait(args.gait, settings=settings, weights=weights, workers=workers, start=start,
+                                     previous=previous)
     if args.out:
         save_gait(plan, record, args.out)
     print(json.dumps({k: record[k] for k in ("J_initial", "J_start", "J_optimised", "evaluations", "wall_time_s")
@@ -114,16 +136,17 @@ def _tune(args: argparse.Namespace) -> int:
     shipped = load_baseline_gains(args.gait)
     seeds = (None, *range(args.starts))
     x0 = vector_from_gains(shipped)
-    before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps, args.graded, args.load)
-    t0 = time.perf_counter()
+    with _de_workers(args) as workers:  # Ray (if asked) is connected before the first walk
+        before = robustness(WalkSimulator(args.gait, gains=shipped), seeds, args.steps, args.graded, args.load)
+        t0 = time.perf_counter()
 
-    def progress(intermediate_result):
-        print(f"  generation: best robustness {-intermediate_result.fun:.4f}, {time.perf_counter() - t0:.0f} s",
-              flush=True)
+        def progress(intermediate_result):
+            print(f"  generation: best robustness {-intermediate_result.fun:.4f}, {time.perf_counter() - t0:.0f} s",
+                  flush=True)
 
-    gains, score, info = tune_baseline(args.gait, shipped, x0=x0, seeds=seeds, n_steps=args.steps,
-                                       maxiter=args.maxiter, popsize=args.popsize, seed=args.seed,
-                                       workers=args.workers, callback=progress, graded=args.graded, load=args.load)
+        gains, score, info = tune_baseline(args.gait, shipped, x0=x0, seeds=seeds, n_steps=args.steps,
+                                           maxiter=args.maxiter, popsize=args.popsize, seed=args.seed,
+                                           workers=workers, callback=progress, graded=args.graded, load=args.load)
     record = {"gait": args.gait, "robustness_before": before, "robustness": score,
               "gains": dict(zip(GAIN_NAMES, info["x"])), "gains_full": asdict(gains),
               "settings": {k: getattr(args, k) for k in ("maxiter", "popsize", "seed", "steps", "starts", "graded",
