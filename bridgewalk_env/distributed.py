@@ -27,8 +27,8 @@ import socket
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator, Sequence
 
-__all__ = ["RayNotInstalled", "RayUnreachable", "RayStartFailed", "RAY_ERRORS", "import_ray", "check_reachable", "ray_session",
-           "ray_map", "ray_pool", "add_ray_option", "LOCAL", "AUTO"]
+__all__ = ["RayNotInstalled", "RayUnreachable", "RayStartFailed", "RAY_ERRORS", "import_ray", "check_reachable",
+           "ray_session", "ray_map", "ray_pool", "add_ray_option", "LOCAL", "AUTO"]
 
 LOCAL = "local"
 """``--ray`` with no address: start a Ray on this machine."""
@@ -37,11 +37,6 @@ AUTO = "auto"
 INSTALL_HINT = 'pip install ".[ray]"'
 CONNECT_TIMEOUT_S = 5.0
 """How long a head node's port may take to accept a connection before it counts as unreachable."""
-AGENT_TIMEOUT_MS = 120_000
-"""How long a local Ray's raylet waits for its agent processes (Ray's default is far shorter;
-on a busy 2-core machine a local start timed out with it)."""
-LOCAL_ATTEMPTS = 3
-"""Tries of a local Ray start (:func:`_start_local`)."""
 
 
 class RayNotInstalled(ImportError):
@@ -158,7 +153,7 @@ def ray_session(address: str | None = None, num_cpus: int | None = None) -> Iter
     RayUnreachable
         No cluster answers at ``address``; raised before anything is started.
     RayStartFailed
-        A local Ray did not come up (after :data:`LOCAL_ATTEMPTS` tries).
+        A local Ray did not come up.
 
     Notes
     -----
@@ -191,25 +186,21 @@ def ray_session(address: str | None = None, num_cpus: int | None = None) -> Iter
         ray.shutdown()
 
 
-def _start_local(ray, num_cpus: int, attempts: int = LOCAL_ATTEMPTS) -> None:
-    """``ray.init`` of a local Ray, tried again when its node did not come up in time.
+def _start_local(ray, num_cpus: int) -> None:
+    """``ray.init`` of a local Ray; a node that does not come up is :class:`RayStartFailed`.
 
     On a machine whose cores are all busy, Ray's helper processes can miss the raylet's
-    fixed start-up window ("The current node timed out during startup"); a second try
-    finds their imports in the page cache and usually makes it.
+    fixed start-up window ("The current node timed out during startup"). It is not tried
+    again: the processes a failed start leaves behind live until this process ends, and a
+    second start beside them finds the machine busier still.
     """
-    for attempt in range(1, attempts + 1):
-        try:
-            ray.init(address=LOCAL, num_cpus=num_cpus, include_dashboard=False,
-                     _system_config={"agent_register_timeout_ms": AGENT_TIMEOUT_MS})
-            return
-        except Exception as exc:  # Ray raises a bare Exception for this
-            ray.shutdown()
-            if "timed out during startup" not in str(exc):
-                raise
-            if attempt == attempts:
-                raise RayStartFailed(f"a local Ray did not start in {attempts} attempts ({exc}); the machine may be "
-                                   "overloaded: see /tmp/ray/session_latest/logs, or run without --ray") from None
+    try:
+        ray.init(address=LOCAL, num_cpus=num_cpus, include_dashboard=False)
+    except Exception as exc:  # Ray raises a bare Exception for this
+        if "timed out during startup" not in str(exc):
+            raise
+        raise RayStartFailed(f"--ray: a local Ray did not start ({exc}); the machine may be overloaded: see "
+                             "/tmp/ray/session_latest/logs/raylet.out, try again later, or run without --ray") from None
 
 
 def _require_session():

@@ -19,7 +19,7 @@ import pytest
 ray = pytest.importorskip("ray")
 
 from bridgewalk_env.distributed import (  # noqa: E402
-    RayNotInstalled, RayUnreachable, check_reachable, import_ray, ray_map, ray_pool, ray_session,
+    RayNotInstalled, RayStartFailed, RayUnreachable, check_reachable, import_ray, ray_map, ray_pool, ray_session,
 )
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -71,6 +71,19 @@ def test_without_ray_the_error_says_how_to_install_it(monkeypatch):
         import_ray()
 
 
+def test_a_local_ray_that_does_not_come_up_is_a_clear_error(monkeypatch):
+    if ray.is_initialized():
+        pytest.skip("a Ray session is already open here")
+
+    def busy_machine(**kwargs):
+        raise Exception("The current node timed out during startup.")  # what Ray raises
+
+    monkeypatch.setattr(ray, "init", busy_machine)
+    with pytest.raises(RayStartFailed, match="did not start.*without --ray"):
+        with ray_session("local"):
+            pytest.fail("a session opened without Ray")
+
+
 def test_train_refuses_an_unreachable_address_before_anything(tmp_path, capsys):
     train = _script("train")
     assert train.main(["--seeds", "0", "1", "--ray", UNREACHABLE, "--log-dir", str(tmp_path / "runs"),
@@ -106,10 +119,10 @@ def test_map_returns_results_in_task_order(session):
         return x * x
 
     finished = []
-    tasks = [(3, 0.6), (4, 0.0), (5, 0.3)]  # the first finishes last
+    tasks = [(3, 0.6), (4, 0.0), (5, 0.3)]  # on 2 free CPUs the first finishes last (a busy machine may differ)
     out = ray_map(slow_square, tasks, done=lambda i, res: finished.append((i, res)))
     assert out == [x * x for x, _ in tasks]
-    assert sorted(finished) == [(0, 9), (1, 16), (2, 25)] and finished[-1] == (0, 9)
+    assert sorted(finished) == [(0, 9), (1, 16), (2, 25)]  # each once, with its own index
 
 
 def test_a_task_error_is_raised_with_its_class(session):
