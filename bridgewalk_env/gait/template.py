@@ -84,11 +84,17 @@ class GaitTemplate:
     force_through_com : bool
         With ``pad_compression``: the hip's forward motion is not ``speed_swing``'s but the
         one for which the ground force points at the centre of mass (no moment about it,
-        so an upright torso stays upright): ẍ = (F_y / M)(x − x_cop) / y on the periodic
+        so an upright torso stays upright): ẍ = (F_y / M)(x − x_cop) / y + L̇ / (M y), the
+        last term the moment the swinging legs' angular momentum L needs, on the periodic
         path that advances two step lengths per stride (:func:`_com_x_through_cop`), with
         the centre of pressure of the feet's point loads at the template's depths. The
         inverted-pendulum speed change (slowest at mid-stance, braking then propulsion)
         comes out of it.
+    share_hold : float
+        With ``pad_compression``: the middle fraction of each double support over which the
+        two feet carry half the load each (the smoothstep handover takes the rest; 0: the
+        whole double support, in [0, 0.8]). A person bringing the feet together stands on
+        both for a while.
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -107,6 +113,7 @@ class GaitTemplate:
     hip_lead: float | None = None
     pad_compression: bool = False
     force_through_com: bool = False
+    share_hold: float = 0.0
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -128,7 +135,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
                        cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression),
-                       bool(cfg.force_through_com))
+                       bool(cfg.force_through_com), float(cfg.share_hold))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -158,6 +165,7 @@ class _TemplateConfig:
     hip_lead: float | None = None
     pad_compression: bool = False
     force_through_com: bool = False
+    share_hold: float = 0.0
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -181,6 +189,7 @@ class _TemplateConfig:
         check_range("lift_peak", self.lift_peak, 0.0, 1.0, low_open=True, high_open=True)
         if self.hip_lead is not None:
             check_range("hip_lead", self.hip_lead, -1.0, 1.0)
+        check_range("share_hold", self.share_hold, 0.0, 0.8)
         if self.force_through_com and not self.pad_compression:
             raise ValueError("force_through_com needs pad_compression: true (it uses the feet's loads)")
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
@@ -452,7 +461,9 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
     """(n, 2) share of the body's vertical load on the right and the left foot over the
     stride phases tau: 1 on a foot alone in stance, 0 in swing, and over each double
     support a smoothstep from the trailing foot to the leading one (the foot that landed
-    last), from its landing to the trailing foot's lift-off."""
+    last), from its landing to the trailing foot's lift-off (held at ½ over the middle
+    ``share_hold`` of it); a foot that only taps the ground (it lifts again before the other
+    foot does: the joining foot of the legs-together gait) carries ½ sin²(π u) over its tap."""
     n = len(tau)
     stance = np.zeros((n, 2), dtype=bool)
     since, until = np.zeros((n, 2)), np.zeros((n, 2))
@@ -464,10 +475,27 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
     share = stance.astype(float)
     for i in np.flatnonzero(stance[:, 0] & stance[:, 1]):
         lead = int(since[i, 1] < since[i, 0])
-        span = since[i, lead] + until[i, 1 - lead]
-        share[i, lead] = _smooth(since[i, lead] / span) if span > 0 else 0.5
+        if until[i, 1 - lead] <= until[i, lead]:  # a handover: the trailing foot lifts first
+            span = since[i, lead] + until[i, 1 - lead]
+            share[i, lead] = _held_smooth(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.5
+        else:  # a tap: the foot that landed lifts again first, its load rises and falls
+            span = since[i, lead] + until[i, lead]
+            share[i, lead] = 0.5 * np.sin(np.pi * since[i, lead] / span) ** 2 if span > 0 else 0.0
         share[i, 1 - lead] = 1.0 - share[i, lead]
     return share
+
+
+def _held_smooth(u: float, hold: float) -> float:
+    """0 → 1 over u in [0, 1]: a smoothstep to ½ over the first (1 − hold)/2, ½ over the
+    middle ``hold``, a smoothstep to 1 over the last (1 − hold)/2 (``hold`` 0: one smoothstep)."""
+    if hold <= 0.0:
+        return float(_smooth(u))
+    ramp = 0.5 * (1.0 - hold)
+    if u < ramp:
+        return 0.5 * float(_smooth(u / ramp))
+    if u > 1.0 - ramp:
+        return 0.5 + 0.5 * float(_smooth((u - (1.0 - ramp)) / ramp))
+    return 0.5
 
 
 def _sole_depth(load, pitch, stiffness: float, length: float):

@@ -590,3 +590,40 @@ def test_template_angular_momentum_against_finite_differences(body):
     _, d2, _ = discrepancy(800)
     assert scale > 1.0  # the legs' swing gives the body a real angular momentum, N m s
     assert worst < 0.01 * scale and d1 < 1e-4 * scale and d2 < d1 / 3.0
+
+
+def test_share_hold_keeps_both_feet_at_half_the_load(body, tmp_path):
+    """``share_hold`` h: over the middle h of each double support both feet carry half the
+    load; the handover stays continuous and sums to 1; h = 0 is the single smoothstep; a
+    foot that only taps the ground carries ½ sin² over its tap; outside [0, 0.8] h is
+    refused, naming it."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import _smooth, _stance_shares, load_template
+
+    raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    tau = np.arange(2000) / 2000
+    shares = {}
+    for hold in (0.0, 0.5):
+        p = tmp_path / f"h{hold}.yaml"
+        p.write_text(yaml.safe_dump({**raw, "pad_compression": True, "share_hold": hold}))
+        shares[hold] = _stance_shares(load_template("legs-together", p)[0], tau)
+    for s in shares.values():
+        np.testing.assert_allclose(s.sum(axis=1), 1.0, atol=1e-12)
+        assert np.abs(np.diff(s, axis=0)).max() < 0.05
+    # the right foot's feet-together double support: it lands at 0.22 and the left lifts at 0.32
+    inside = (tau > 0.22) & (tau < 0.32)
+    u = (tau[inside] - 0.22) / 0.10
+    np.testing.assert_allclose(shares[0.0][inside, 0], _smooth(u), atol=1e-9)
+    middle = inside & (np.abs(tau - 0.27) < 0.025)  # the middle half of it
+    np.testing.assert_allclose(shares[0.5][middle], 0.5, atol=1e-12)
+    assert (np.abs(shares[0.0][middle, 0] - 0.5) > 0.05).any()
+    # the left foot's tap (it lands at 0.50 and lifts again at 0.54): its load rises to ½ and falls
+    tap = (tau > 0.50) & (tau < 0.54)
+    assert shares[0.0][tap, 1].max() == pytest.approx(0.5, abs=1e-3)
+    assert shares[0.0][tap, 1][[0, -1]].max() < 0.01
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**raw, "share_hold": 0.9}))
+    with pytest.raises(ValueError, match="share_hold"):
+        load_template("legs-together", bad)
