@@ -31,3 +31,4 @@ speed_swing: 0.2
 slow_phase: 0.94
 pad_compression: true
 force_through_com: true
+share_hold: 0.5
