@@ -75,8 +75,9 @@ class GaitTemplate:
     pad_compression : bool
         Sink each stance foot into the ground by the depth its share of the body's load
         presses its contact springs (:func:`_sole_depth`), so that the planned kinematics
-        and the vertical forces agree: the load is M (g + ÿ_hip) of the template's own
-        hip-height curve, shared between the feet by a smoothstep over each double support
+        and the vertical forces agree: the load is M (g + ÿ) of the whole body's centre of
+        mass on the template's own path (legs included, :data:`LOAD_HARMONICS` per stride),
+        shared between the feet by a smoothstep over each double support
         (:func:`_stance_shares`). Without it the feet sit on the surface and, walked by
         inverse dynamics on a soft heel pad, the body finds its own sinking: the leg
         lengths differ by millimetres that decide each foot's load, and the body rings on
@@ -301,22 +302,20 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     # the left foot's footholds are half a stride later: shift them back by the advance
     # per half stride (one step length) so both legs share one ground frame
     feet[1][0][:, 0] -= a
-    in_stance = [np.array([not any(s0 < t < s1 for (s0, s1, _) in tpl.swings) for t in np.mod(tau + sh, 1)])
-                 for sh in (0.0, 0.5)]
+    in_stance = [_in_stance(tpl, tau + sh) for sh in (0.0, 0.5)]
     x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
     y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach)
     if tpl.pad_compression:
         if step_time is None:
-            raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_hip))")
+            raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
         shares = _stance_shares(tpl, tau)
         length = cfg.toe[0] - cfg.heel[0]
         omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
         ankles = [f[0] for f in feet]
         passes = PAD_ITERATIONS * (2 if tpl.force_through_com else 1)
         for _ in range(passes):  # the depths (and the forward path) move the hip curve a little: repeat
-            com = np.column_stack([x_hip, y_hip]) + _com_from_hip(body, np.column_stack([x_hip, y_hip]), ankles,
-                                                                  [f[1] for f in feet])
+            com = _centre_of_mass(body, np.column_stack([x_hip, y_hip]), ankles, [f[1] for f in feet])
             spec = np.fft.rfft(com[:, 1])
             spec[LOAD_HARMONICS + 1:] = 0.0  # the swinging leg's IK is not band-limited
             ydd = np.fft.irfft(-(omega**2) * spec, n)
@@ -338,10 +337,7 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
-    ankle, pitch = feet[0]
-    th, sh = _leg_ik(hip, ankle, l1, l2)
-    psi = np.column_stack([th, sh - th, pitch - sh])
-    return tau, psi, hip
+    return tau, _leg_angles(hip, *feet[0], l1, l2), hip
 
 
 #: passes of the pad-compression loop (depths from the hip curve, the hip curve from the
@@ -352,19 +348,30 @@ PAD_ITERATIONS = 3
 LOAD_HARMONICS = 10
 
 
-def _com_from_hip(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
-    """(n, 2) position of the whole body's centre of mass relative to the hip, torso
-    upright, both legs reaching their ankles (the swinging leg's mass moves it by about a
-    centimetre)."""
+def _leg_angles(hip: np.ndarray, ankle: np.ndarray, pitch: np.ndarray, l1: float, l2: float) -> np.ndarray:
+    """(n, 3) hip, knee and ankle angles of a leg (torso upright) reaching ``ankle`` (n, 2)
+    from ``hip`` (n, 2) with its foot pitched by ``pitch`` (n,)."""
+    th, sh = _leg_ik(hip, ankle, l1, l2)
+    return np.column_stack([th, sh - th, pitch - sh])
+
+
+def _pose(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
+    """(n, 9) generalised coordinates of the template's poses: the torso upright with its
+    hip at ``hip``, each leg reaching its ankle with its foot's pitch."""
     cfg = body.config
     l1, l2 = cfg.length("thigh"), cfg.length("shank")
-    y2 = cfg.segments.torso.com_fraction * cfg.length("torso")  # torso COM above the hip
     q = np.zeros((len(hip), 9))
-    q[:, 1] = y2
+    q[:, 0] = hip[:, 0]
+    q[:, 1] = hip[:, 1] + cfg.segments.torso.com_fraction * cfg.length("torso")  # torso COM above the hip
     for leg, (ankle, pitch) in enumerate(zip(ankles, pitches)):
-        th, sh = _leg_ik(hip, ankle, l1, l2)
-        q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
-    return np.array([body.center_of_mass(qi)[0] for qi in q])
+        q[:, 3 + 3 * leg:6 + 3 * leg] = _leg_angles(hip, ankle, pitch, l1, l2)
+    return q
+
+
+def _centre_of_mass(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.ndarray:
+    """(n, 2) the whole body's centre of mass in the template's poses (:func:`_pose`; the
+    swinging leg's mass moves it about a centimetre against the hip)."""
+    return np.array([body.center_of_mass(qi)[0] for qi in _pose(body, hip, ankles, pitches)])
 
 
 def _centre_of_pressure(cfg, ankles, pitches, stiffness: float) -> np.ndarray:
@@ -387,15 +394,8 @@ def _angular_momentum(body: HumanBody, hip: np.ndarray, ankles, pitches, advance
     """(n,) angular momentum of the whole body about its centre of mass, N m s, over the
     template's stride (torso upright, legs reaching their ankles; velocities by periodic
     central differences, the forward position unwrapped by ``advance`` per ``period``)."""
-    cfg = body.config
-    l1, l2 = cfg.length("thigh"), cfg.length("shank")
     n = len(hip)
-    q = np.zeros((n, 9))
-    q[:, 0] = hip[:, 0]
-    q[:, 1] = hip[:, 1] + cfg.segments.torso.com_fraction * cfg.length("torso")
-    for leg, (ankle, pitch) in enumerate(zip(ankles, pitches)):
-        th, sh = _leg_ik(hip, ankle, l1, l2)
-        q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
+    q = _pose(body, hip, ankles, pitches)
     after, before = np.roll(q, -1, axis=0), np.roll(q, 1, axis=0)
     after[-1, 0] += advance
     before[0, 0] -= advance
@@ -457,6 +457,11 @@ def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):
     return smooth - max(0.0, float(np.max(smooth - y_hip)))
 
 
+def _in_stance(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
+    """(n,) bool: the right foot is down at stride phases tau (outside every swing window)."""
+    return np.array([not any(s0 < t < s1 for (s0, s1, _) in tpl.swings) for t in np.mod(tau, 1.0)])
+
+
 def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
     """(n, 2) share of the body's vertical load on the right and the left foot over the
     stride phases tau: 1 on a foot alone in stance, 0 in swing, and over each double
@@ -468,8 +473,8 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
     stance = np.zeros((n, 2), dtype=bool)
     since, until = np.zeros((n, 2)), np.zeros((n, 2))
     for f, shift in enumerate((0.0, 0.5)):
+        stance[:, f] = _in_stance(tpl, tau + shift)
         for i, t in enumerate(np.mod(tau + shift, 1.0)):
-            stance[i, f] = not any(s0 < t < s1 for (s0, s1, _) in tpl.swings)
             since[i, f] = _since_landing(tpl, t)
             until[i, f] = min(((s0 - t) % 1.0) for (s0, _, _) in tpl.swings)
     share = stance.astype(float)

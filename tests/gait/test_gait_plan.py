@@ -509,7 +509,7 @@ def test_template_pad_compression_sinks_the_feet_by_their_share_of_the_load(body
     edge = k * length * np.sin(tilt)
     lo, hi = _sole_depth(np.array([edge * (1 - 1e-9), edge * (1 + 1e-9)]), np.array([tilt, tilt]), k, length)
     assert hi == pytest.approx(lo, rel=1e-6)
-    # off: the lowest point of each stance foot on the surface, as before
+    # off, the feet sit on the surface: other joint angles
     tau0, psi0, hip0 = template_angles(load_template("normal")[0], body, st["step_length"], n)
     assert np.abs(psi0 - psi).max() > 1e-4
 
@@ -554,12 +554,10 @@ def test_template_angular_momentum_against_finite_differences(body):
     differences of the poses themselves (not of the joint angles): both are second-order
     in the step, so their (median) difference falls ≈ 4× when the step halves (the largest
     sits at the swing path's one kink, τ ≈ 0.95, and shrinks slower)."""
-    from bridgewalk_env.gait.template import _angular_momentum, _foot_path, _leg_ik, load_template
+    from bridgewalk_env.gait.template import _angular_momentum, _foot_path, _pose, load_template
 
     tpl, st = load_template("normal")
     a, period = st["step_length"], 2 * st["step_time"]
-    cfg = body.config
-    l1, l2 = cfg.length("thigh"), cfg.length("shank")
     m = body.tree.mass
 
     def discrepancy(n):
@@ -569,12 +567,7 @@ def test_template_angular_momentum_against_finite_differences(body):
         feet = [_foot_path(tpl, tau, body, a), _foot_path(tpl, tau + 0.5, body, a)]
         feet[1][0][:, 0] -= a
         spin = _angular_momentum(body, hip, [f[0] for f in feet], [f[1] for f in feet], 2 * a, period)
-        q = np.zeros((n, 9))
-        q[:, 0], q[:, 1] = hip[:, 0], hip[:, 1] + cfg.segments.torso.com_fraction * cfg.length("torso")
-        for leg, (ankle, pitch) in enumerate(feet):
-            th, sh = _leg_ik(hip, ankle, l1, l2)
-            q[:, 3 + 3 * leg:6 + 3 * leg] = np.column_stack([th, sh - th, pitch - sh])
-        kin = [body._kin(qi) for qi in q]
+        kin = [body._kin(qi) for qi in _pose(body, hip, [f[0] for f in feet], [f[1] for f in feet])]
         pos, phi = np.array([k["pos"] for k in kin]), np.array([k["phi"] for k in kin])
         dt = period / n
         expect = []
