@@ -8,8 +8,8 @@ step_time: 0.9           # s per footstep (two swings per footstep: a slow step-
 step_length: 0.55        # m, the bridge panel a: both feet land on the same deck node
 n_points: 20             # supporting points per joint per stride (eq. 11)
 swings:                  # right leg: leads in the first footstep, joins in the second
-  - [0.04, 0.22, 1.0]
-  - [0.82, 1.00, 1.0]
+  - [0.10, 0.26, 1.0]    # (heel pad: the joining foot stands 0.16 stride = 0.29 s beside the
+  - [0.80, 0.94, 1.0]    # other before it leads: both feet >= 0.3 BW for 110-120 ms under ID)
 heel_pitch_deg: 2.0
 toe_pitch_deg: -55.0     # the trailing heel lifts while the leading foot lands
 heel_rocker: 0.03

@@ -25,3 +25,8 @@ lift_peak: 0.35
 smooth_descent: true
 pad_compression: true
 force_through_com: true
+# the body's vertical load is people's: each foot carries the normative per-foot force at
+# the same fraction of its stance (Gutenberg Gait Database, normative/README.md), the COM's
+# vertical path is the double integral of their sum (hip_harmonics, bob_scale unused):
+# under inverse dynamics J (round weights) 4.11 -> 2.27, grf_shape 1.15 -> 0.41, bob 4.0 cm
+people_load: true

@@ -6,7 +6,19 @@ from bridgewalk_env.gait.library import load_gait
 from bridgewalk_env.gait.inverse_dynamics import simulate_plan
 from bridgewalk_env.gait.kernels import contact_trajectory
 from bridgewalk_env.dynamics import integrator as K
-body = HumanBody.default(); plan = load_gait(sys.argv[1])
+body = HumanBody.default()
+if sys.argv[1] == "template":  # template_plot-style overrides: plan_plot.py template OUT.png KEY=VALUE ...
+    import tempfile, yaml
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import template_plan
+    raw = yaml.safe_load(open(default_config_path("gait", "normal.yaml")))
+    for kv in sys.argv[3:]:
+        k, v = kv.split("="); raw[k] = yaml.safe_load(v)
+    with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+        yaml.safe_dump(raw, f)
+    plan = template_plan("normal", body, f.name)
+else:
+    plan = load_gait(sys.argv[1])
 sim = simulate_plan(plan, body, 4)
 t, q, qd, g = sim["t"], sim["q"], sim["qd"], sim["grf"]
 pos = np.empty((len(q), 4, 2)); vel = np.empty((len(q), 4, 2))
