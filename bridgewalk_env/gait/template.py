@@ -96,17 +96,6 @@ class GaitTemplate:
         two feet carry half the load each (the smoothstep handover takes the rest; 0: the
         whole double support, in [0, 0.8]). A person bringing the feet together stands on
         both for a while.
-    people_knee : bool
-        The stance knee follows people's mean knee flexion over stance (the normative
-        curve, :func:`~bridgewalk_env.gait.normative.load_normative`, at the same fraction
-        of the stance; ``stance_knee`` is then unused): the hip height is the highest the
-        legs in their heel-rocker or foot-flat part of stance reach with that flexion
-        (``hip_harmonics`` per stride, fitted by least squares, lowered until they reach),
-        and in the forefoot rocker the foot's pitch is not the template's but the one at
-        which the leg, pivoting on the toe, has that flexion (:func:`_pivot_feet`). The
-        heel rises when the hip has passed far enough over the foot, and the knee flexes
-        in pre-swing as people's does (with a constant stance knee the hip height the two
-        legs share in double support bent the trailing knee ≈ 20° too early).
     people_load : bool
         With ``pad_compression``, for a gait of one swing per stride: the body's vertical
         load is people's. Each foot carries the normative per-foot vertical force at the
@@ -134,7 +123,6 @@ class GaitTemplate:
     pad_compression: bool = False
     force_through_com: bool = False
     share_hold: float = 0.0
-    people_knee: bool = False
     people_load: bool = False
 
 
@@ -157,8 +145,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
                        cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression),
-                       bool(cfg.force_through_com), float(cfg.share_hold), bool(cfg.people_knee),
-                       bool(cfg.people_load))
+                       bool(cfg.force_through_com), float(cfg.share_hold), bool(cfg.people_load))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -189,7 +176,6 @@ class _TemplateConfig:
     pad_compression: bool = False
     force_through_com: bool = False
     share_hold: float = 0.0
-    people_knee: bool = False
     people_load: bool = False
 
     def __post_init__(self) -> None:
@@ -333,23 +319,14 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     feet[1][0][:, 0] -= a
     in_stance = [_in_stance(tpl, tau + sh) for sh in (0.0, 0.5)]
     x_hip = _hip_x(tpl, tau, a)
-    if tpl.people_knee:  # each leg's reach with people's knee flexion, its support before heel-off
-        flexion = [_people_knee(tpl, tau + sh) for sh in (0.0, 0.5)]
-        reach = [np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(k)) for k in flexion]
-        support = [st & ~_in_toe_rocker(tpl, tau + sh) for st, sh in zip(in_stance, (0.0, 0.5))]
-        template_feet = feet
-    else:
-        reach = [np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))] * 2
-        support = in_stance
+    reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
     bob = None
     if tpl.people_load:  # the COM's path whose load is people's (the hip's, until the COM is known)
         if step_time is None:
             raise ValueError("template_angles needs step_time with people_load (the bob is ∬ (F/M − g) dt²)")
         people_forces = _people_forces(tpl, tau)
         bob = _people_bob(people_forces.sum(1), body.gravity, 2.0 * step_time)
-    y_hip = _hip_height(tpl, [f[0] for f in feet], support, x_hip, reach, bob)
-    if tpl.people_knee:
-        feet = _pivot_feet(tpl, tau, template_feet, np.column_stack([x_hip, y_hip]), reach, [0.0, 0.0], cfg)
+    y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach, bob)
     if tpl.pad_compression:
         if step_time is None:
             raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
@@ -381,10 +358,7 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
                                            spin_rate / (body.total_mass * com[:, 1]))
                 x_hip = x_com - (com[:, 0] - x_hip)
             # people_load: the whole body's COM (not the hip) on people's path
-            y_hip = _hip_height(tpl, lowered, support, x_hip, reach, None if bob is None else bob - (com[:, 1] - y_hip))
-            if tpl.people_knee:  # the pivoting feet's pitch follows the new hip (and depth)
-                feet = _pivot_feet(tpl, tau, template_feet, np.column_stack([x_hip, y_hip]), reach, depths, cfg)
-                lowered = [ankle - np.column_stack([np.zeros(n), d]) for (ankle, _), d in zip(feet, depths)]
+            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach, None if bob is None else bob - (com[:, 1] - y_hip))
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
@@ -489,24 +463,18 @@ def _com_x_through_cop(g_eff, cop, height, advance: float, period: float, extra=
     return np.linalg.solve(A, b)
 
 
-def _hip_height(tpl: GaitTemplate, ankles, support, x_hip, reach, bob=None):
-    """The hip height (n,) over the stride: the highest the supporting legs reach (``reach``:
-    per leg, hip to ankle, m, a scalar or (n,)), smoothed to its low harmonics, its bob
-    scaled, then lowered until every supporting leg reaches. With ``people_knee`` the
-    smooth curve is a least-squares fit of ``hip_harmonics`` harmonics to the reach limit
-    where a leg supports (the limit is undefined elsewhere), not a truncated spectrum.
-    ``bob`` (n,) m, if given, is the curve's shape instead (people_load): only its level
-    is set, as high as the legs reach."""
+def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach, bob=None):
+    """The hip height (n,) over the stride: the highest the stance legs reach (knees flexed
+    by the stance-knee angle), smoothed to its low harmonics, its bob scaled, then lowered
+    until every stance leg reaches. ``bob`` (n,) m, if given, is the curve's shape instead
+    (``people_load``): only its level is set, as high as the stance legs reach."""
     y_hip = np.full(len(x_hip), np.inf)
-    for ankle, st, r in zip(ankles, support, reach):
+    for ankle, st in zip(ankles, in_stance):
         dx = x_hip - ankle[:, 0]
-        y = ankle[:, 1] + np.sqrt(np.maximum(r**2 - dx**2, 1e-6))
+        y = ankle[:, 1] + np.sqrt(np.maximum(reach**2 - dx**2, 1e-6))
         y_hip = np.where(st, np.minimum(y_hip, y), y_hip)
     if bob is not None:
-        return bob - float(np.max((bob - y_hip)[np.isfinite(y_hip)]))
-    if tpl.people_knee:
-        smooth = _fourier_fit(y_hip, tpl.hip_harmonics or HIP_HARMONICS_PER_SWING * len(tpl.swings))
-        return smooth - max(0.0, float(np.max((smooth - y_hip)[np.isfinite(y_hip)])))
+        return bob - float(np.max(bob - y_hip))
     # the stance legs' limit switches between legs when a foot lands: keep the low
     # harmonics (two per footstep) and lower the curve until every stance leg reaches
     spec = np.fft.rfft(y_hip)
@@ -543,123 +511,6 @@ def _people_bob(force: np.ndarray, gravity: float, period: float) -> np.ndarray:
     spec[0] = 0.0
     spec[1:] /= -(omega[1:] ** 2)
     return np.fft.irfft(spec, n)
-
-
-def _fourier_fit(y: np.ndarray, harmonics: int) -> np.ndarray:
-    """(n,) the highest periodic curve of ``harmonics`` harmonics (and a mean) that stays at
-    or below the finite samples of y (n,): the linear programme max Σ_ok f s.t. f ≤ y on
-    them (scipy's HiGHS), evaluated at every sample."""
-    from scipy.optimize import linprog
-
-    n = len(y)
-    phase = 2.0 * np.pi * np.arange(n) / n
-    basis = np.column_stack([np.ones(n)] + [f(k * phase) for k in range(1, harmonics + 1) for f in (np.cos, np.sin)])
-    ok = np.isfinite(y)
-    res = linprog(-basis[ok].sum(0), A_ub=basis[ok], b_ub=y[ok], bounds=[(None, None)] * basis.shape[1], method="highs")
-    if not res.success:
-        raise RuntimeError(f"hip-height fit failed: {res.message}")
-    return basis @ res.x
-
-
-def _people_knee(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
-    """(n,) knee flexion (rad, flexed > 0) of people at the same fraction of the stance as
-    the leg at stride phases tau (the normative mean over the gait cycle, its stance
-    fraction from the normative timing); in swing, the value at toe-off."""
-    from .normative import load_normative
-
-    ref = load_normative()
-    stance_percent = 100.0 * ref.timing["stance_fraction"]["mean"]
-    out = np.empty(len(tau))
-    for i, t in enumerate(np.mod(tau, 1.0)):
-        since = _since_landing(tpl, t)
-        until = min(((s0 - t) % 1.0) for (s0, _, _) in tpl.swings)
-        u = min(1.0, since / (since + until)) if _in_stance(tpl, np.array([t]))[0] else 1.0
-        out[i] = -np.interp(u * stance_percent, ref.cycle_percent, ref.angle_mean[:, 1])
-    return np.radians(out)
-
-
-def _in_toe_rocker(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
-    """(n,) bool: the foot is in the template's forefoot rocker (stance, less than the
-    (scaled) ``toe_rocker`` before its lift-off) at stride phases tau."""
-    out = np.zeros(len(tau), dtype=bool)
-    for i, t in enumerate(np.mod(tau, 1.0)):
-        since = _since_landing(tpl, t)
-        until = min(((s0 - t) % 1.0) for (s0, _, _) in tpl.swings)
-        k = _rocker_scale(tpl, since + until)
-        out[i] = bool(_in_stance(tpl, np.array([t]))[0]) and since >= k * tpl.heel_rocker and until < k * tpl.toe_rocker
-    return out
-
-
-#: foot pitch bounds of the toe pivot, rad: flat (0) to heel up by 85°
-PIVOT_PITCH_MIN = -np.radians(85.0)
-
-
-def _pivot_pitch(hip, pivot, toe, depth, reach):
-    """(m,) foot pitch in [PIVOT_PITCH_MIN, 0] at which the ankle, the foot pivoting on its
-    toe point ``toe`` (ankle frame) held at ``pivot`` (m, 2) and sunk by ``depth`` (m,), lies
-    ``reach`` (m,) from ``hip`` (m, 2): flat where even the flat foot is within reach, the
-    bound where the heel-up foot is not (bisection: the distance falls as the heel rises)."""
-    def distance(p):
-        c, s = np.cos(p), np.sin(p)
-        ankle = pivot - np.column_stack([c * toe[0] - s * toe[1], s * toe[0] + c * toe[1] + depth])
-        return np.hypot(*(hip - ankle).T) - reach
-    lo, hi = np.full(len(hip), PIVOT_PITCH_MIN), np.zeros(len(hip))
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        beyond = distance(mid) > 0.0  # still out of reach: raise the heel further
-        hi, lo = np.where(beyond, mid, hi), np.where(beyond, lo, mid)
-    p = 0.5 * (lo + hi)
-    return np.where(distance(np.zeros(len(hip))) <= 0.0, 0.0, p)
-
-
-def _pivot_feet(tpl: GaitTemplate, tau, feet, hip, reach, depths, cfg):
-    """The template's feet with the forefoot rocker re-made for the hip path: each foot in
-    its toe-rocker window pitches as far as its leg, at the ``reach`` (people's knee), needs
-    (:func:`_pivot_pitch`), and its following swing starts from that lift-off pose (the
-    difference to the template's lift-off fades over the swing on a smoothstep).
-
-    feet : per leg (ankle (n, 2), pitch (n,)), the template's, one ground frame; hip (n, 2);
-    reach : per leg (n,) m; depths : per leg (n,) m or 0. Returns the same structure."""
-    toe = np.array(cfg.toe)
-    out = []
-    for f, shift in enumerate((0.0, 0.5)):
-        ankle, pitch = feet[f][0].copy(), feet[f][1].copy()
-        rocker = _in_toe_rocker(tpl, tau + shift)
-        depth = np.broadcast_to(np.asarray(depths[f], dtype=float), (len(tau),))
-        c, s = np.cos(pitch), np.sin(pitch)
-        pivot = ankle + np.column_stack([c * toe[0] - s * toe[1], s * toe[0] + c * toe[1]])
-        p = _pivot_pitch(hip[rocker], pivot[rocker], toe, depth[rocker], reach[f][rocker])
-        cp, sp = np.cos(p), np.sin(p)
-        ankle[rocker] = pivot[rocker] - np.column_stack([cp * toe[0] - sp * toe[1], sp * toe[0] + cp * toe[1]])
-        pitch[rocker] = p
-        # the swing after each rocker starts where the re-made rocker ends
-        t = np.mod(tau + shift, 1.0)
-        for (s0, s1, _) in tpl.swings:
-            last = np.flatnonzero(rocker & (np.mod(s0 - t, 1.0) < 0.5))
-            if len(last) == 0:
-                continue
-            j = last[np.argmin(np.mod(s0 - t[last], 1.0))]  # the rocker sample nearest the lift-off
-            swing = (t > s0) & (t < s1)
-            u = (t[swing] - s0) / (s1 - s0)
-            ankle[swing] += (1.0 - _smooth(u))[:, None] * (ankle[j] - feet[f][0][j])
-            # the swinging foot: from the lift-off pitch at people's ankle angle on the leg's
-            # shank, on a smoothstep into the template's swing pitch (its landing pitch)
-            _, shank = _leg_ik(hip[swing], ankle[swing], cfg.length("thigh"), cfg.length("shank"))
-            people = shank + _people_ankle_in_swing(u)
-            people += pitch[j] - people[np.argmin(u)]
-            pitch[swing] = (1.0 - _smooth(u)) * people + _smooth(u) * feet[f][1][swing]
-        out.append((ankle, pitch))
-    return out
-
-
-def _people_ankle_in_swing(u: np.ndarray) -> np.ndarray:
-    """(m,) people's mean ankle angle (rad, dorsiflexion +) at swing fractions u in [0, 1]
-    (toe-off to heel strike of the normative cycle)."""
-    from .normative import load_normative
-
-    ref = load_normative()
-    stance_percent = 100.0 * ref.timing["stance_fraction"]["mean"]
-    return np.radians(np.interp(stance_percent + u * (100.0 - stance_percent), ref.cycle_percent, ref.angle_mean[:, 2]))
 
 
 def _in_stance(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
