@@ -20,19 +20,18 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: plan p10 (template with pad_compression and force_through_com, one DE
-  # round) on the heel-pad contact, double support by roles (theta 0.2);
-  # `STARTS=5 STEPS=20 MAXITER=8 LOAD=--load bash tools/walker_load/tune.sh 14` (graded, with the
-  # load factor: the nominal walk's load against a person's; 5 perturbed starts, 20 footsteps,
-  # 8 generations, from tune12's gains): score 0.615, 733 s on two cores
-  kp: {hip: 358.4517, knee: 3421.8142, ankle: 1760.7101}   # N m/rad
-  kd: {hip: 115.2255, knee: 45.3479, ankle: 27.2566}       # N m s/rad
+  # walker-load branch: plan p13 (template with people_load, one DE round) on the heel pad,
+  # double support by roles; `LOAD=--load bash tools/walker_load/tune.sh 15` (graded, load
+  # factor, 4 perturbed starts, 16 footsteps, 12 generations, from tune14's gains): score
+  # 0.052 -> 0.519, 320 s on two cores
+  kp: {hip: 1748.9042, knee: 1146.8044, ankle: 476.3593}   # N m/rad
+  kd: {hip: 76.2983, knee: 28.9643, ankle: 57.4026}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1263.5075         # N m/rad
-    torso_kd: 103.9349          # N m s/rad
-    swing_velocity_gain: 0.0826 # rad per m/s
-    double_support_lead: 0.2    # the leading leg takes the torso once it carries 20 % of the load
+    torso_kp: 955.0016         # N m/rad
+    torso_kd: 97.8039          # N m s/rad
+    swing_velocity_gain: 0.0395 # rad per m/s
+    double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
   kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
   kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad

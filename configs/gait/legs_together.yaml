@@ -6,7 +6,8 @@
 # over the stance foot (speed_swing) instead of moving at a constant speed.
 step_time: 0.9           # s per footstep (two swings per footstep: a slow step-to gait)
 step_length: 0.55        # m, the bridge panel a: both feet land on the same deck node
-n_points: 20             # supporting points per joint per stride (eq. 11)
+n_points: 32             # supporting points per joint per stride (eq. 11): 20 left the quick
+                         # swings and the tap to the spline's overshoot (slip 25 cm under ID; 32: 12 cm)
 swings:                  # right leg: leads in the first footstep, joins in the second
   - [0.10, 0.26, 1.0]    # (heel pad: the joining foot stands 0.16 stride = 0.29 s beside the
   - [0.80, 0.94, 1.0]    # other before it leads: both feet >= 0.3 BW for 110-120 ms under ID)
@@ -22,9 +23,10 @@ stance_knee_deg: 0.0
 # the lead landing (hip over the feet: it never extended, the stance knee crouched 25-35)
 hip_lead: 0.11
 # hip height: one bob per footstep (2 harmonics per stride, as in the normal gait), highest
-# over the stance foot, scaled 2x (≈ 3 cm peak to peak: straighter stance knee, ~14 deg)
+# over the stance foot; on the paper foot scaled 2x (≈ 3 cm peak to peak), on the heel pad
+# with pad_compression that crouched the stance knee to -42 deg (ankle 24 deg): as smoothed
 hip_harmonics: 2
-bob_scale: 2.0
+bob_scale: 1.0
 # hip forward speed 0.61 m/s ± 20 %, slowest just before the feet come together (top of
 # the vault): under inverse dynamics the constant-speed template fell within a stride
 speed_swing: 0.2

@@ -11,12 +11,14 @@ if sys.argv[1] == "template":  # template_plot-style overrides: plan_plot.py tem
     import tempfile, yaml
     from bridgewalk_env.config import default_config_path
     from bridgewalk_env.gait.template import template_plan
-    raw = yaml.safe_load(open(default_config_path("gait", "normal.yaml")))
+    import os
+    gait = os.environ.get("GAIT", "normal")  # GAIT=legs-together for the other template
+    raw = yaml.safe_load(open(default_config_path("gait", gait.replace("-", "_") + ".yaml")))
     for kv in sys.argv[3:]:
         k, v = kv.split("="); raw[k] = yaml.safe_load(v)
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
         yaml.safe_dump(raw, f)
-    plan = template_plan("normal", body, f.name)
+    plan = template_plan(gait, body, f.name)
 else:
     plan = load_gait(sys.argv[1])
 sim = simulate_plan(plan, body, 4)
