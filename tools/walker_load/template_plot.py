@@ -37,7 +37,7 @@ feet[1][0][:, 0] -= st["step_length"]
 for f, sh in zip(feet, (0, 0.5)):
     stn = T._in_stance(tpl, tau + sh); dx = hip[:, 0] - f[0][:, 0]
     ax[3].plot(pct, np.where(stn, f[0][:, 1] + np.sqrt(np.maximum(l**2 - dx**2, 0)), np.nan), label=f"straight-leg reach {sh}")
-    if tpl.people_knee:
+    if getattr(tpl, "people_knee", False):  # (the experimental option of 724b629)
         l1, l2 = cfg.length("thigh"), cfg.length("shank"); k = T._people_knee(tpl, tau + sh)
         r = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(k)); sup = stn & ~T._in_toe_rocker(tpl, tau + sh)
         ax[3].plot(pct, np.where(sup, f[0][:, 1] + np.sqrt(np.maximum(r**2 - dx**2, 0)), np.nan), ":", lw=2, label=f"people-knee limit {sh}")
