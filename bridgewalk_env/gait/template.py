@@ -96,6 +96,14 @@ class GaitTemplate:
         two feet carry half the load each (the smoothstep handover takes the rest; 0: the
         whole double support, in [0, 0.8]). A person bringing the feet together stands on
         both for a while.
+    people_load : bool
+        With ``pad_compression``, for a gait of one swing per stride: the body's vertical
+        load is people's. Each foot carries the normative per-foot vertical force at the
+        same fraction of its stance (:func:`_people_forces`), their sum, scaled to a mean of
+        one body weight, is M (g + ÿ) of the whole body's centre of mass: the COM's
+        vertical path is its periodic double integral (:func:`_people_bob`), placed as high
+        as the stance legs reach (``hip_harmonics`` and ``bob_scale`` unused), and each
+        foot's share of the load is its force over the sum (not a smoothstep).
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -115,6 +123,7 @@ class GaitTemplate:
     pad_compression: bool = False
     force_through_com: bool = False
     share_hold: float = 0.0
+    people_load: bool = False
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -136,7 +145,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
                        cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression),
-                       bool(cfg.force_through_com), float(cfg.share_hold))
+                       bool(cfg.force_through_com), float(cfg.share_hold), bool(cfg.people_load))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -167,6 +176,7 @@ class _TemplateConfig:
     pad_compression: bool = False
     force_through_com: bool = False
     share_hold: float = 0.0
+    people_load: bool = False
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -191,6 +201,11 @@ class _TemplateConfig:
         if self.hip_lead is not None:
             check_range("hip_lead", self.hip_lead, -1.0, 1.0)
         check_range("share_hold", self.share_hold, 0.0, 0.8)
+        if self.people_load and not self.pad_compression:
+            raise ValueError("people_load needs pad_compression: true (the feet carry people's loads)")
+        if self.people_load and len(self.swings) != 1:
+            raise ValueError(f"people_load needs one swing per stride (normal walking: people's per-foot force is "
+                             f"over one stance), got {len(self.swings)} swings")
         if self.force_through_com and not self.pad_compression:
             raise ValueError("force_through_com needs pad_compression: true (it uses the feet's loads)")
         if self.hip_harmonics is not None and not 1 <= self.hip_harmonics <= 40:
@@ -305,11 +320,20 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     in_stance = [_in_stance(tpl, tau + sh) for sh in (0.0, 0.5)]
     x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
-    y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach)
+    bob = None
+    if tpl.people_load:  # the COM's path whose load is people's (the hip's, until the COM is known)
+        if step_time is None:
+            raise ValueError("template_angles needs step_time with people_load (the bob is ∬ (F/M − g) dt²)")
+        people_forces = _people_forces(tpl, tau)
+        bob = _people_bob(people_forces.sum(1), body.gravity, 2.0 * step_time)
+    y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach, bob)
     if tpl.pad_compression:
         if step_time is None:
             raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
-        shares = _stance_shares(tpl, tau)
+        if tpl.people_load:
+            shares = people_forces / people_forces.sum(1, keepdims=True)
+        else:
+            shares = _stance_shares(tpl, tau)
         length = cfg.toe[0] - cfg.heel[0]
         omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
         ankles = [f[0] for f in feet]
@@ -333,7 +357,8 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
                 x_com = _com_x_through_cop(load / body.total_mass, cop, com[:, 1], 2.0 * a, 2.0 * step_time,
                                            spin_rate / (body.total_mass * com[:, 1]))
                 x_hip = x_com - (com[:, 0] - x_hip)
-            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach)
+            # people_load: the whole body's COM (not the hip) on people's path
+            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach, None if bob is None else bob - (com[:, 1] - y_hip))
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
@@ -438,15 +463,18 @@ def _com_x_through_cop(g_eff, cop, height, advance: float, period: float, extra=
     return np.linalg.solve(A, b)
 
 
-def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):
+def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach, bob=None):
     """The hip height (n,) over the stride: the highest the stance legs reach (knees flexed
     by the stance-knee angle), smoothed to its low harmonics, its bob scaled, then lowered
-    until every stance leg reaches."""
+    until every stance leg reaches. ``bob`` (n,) m, if given, is the curve's shape instead
+    (``people_load``): only its level is set, as high as the stance legs reach."""
     y_hip = np.full(len(x_hip), np.inf)
     for ankle, st in zip(ankles, in_stance):
         dx = x_hip - ankle[:, 0]
         y = ankle[:, 1] + np.sqrt(np.maximum(reach**2 - dx**2, 1e-6))
         y_hip = np.where(st, np.minimum(y_hip, y), y_hip)
+    if bob is not None:
+        return bob - float(np.max(bob - y_hip))
     # the stance legs' limit switches between legs when a foot lands: keep the low
     # harmonics (two per footstep) and lower the curve until every stance leg reaches
     spec = np.fft.rfft(y_hip)
@@ -455,6 +483,34 @@ def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach):
     smooth = np.fft.irfft(spec, len(x_hip))
     smooth = smooth.mean() + tpl.bob_scale * (smooth - smooth.mean())
     return smooth - max(0.0, float(np.max(smooth - y_hip)))
+
+
+def _people_forces(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
+    """(n, 2) people's vertical force on the right and the left foot (body weights; the
+    normative mean per-foot curve at the same fraction of the foot's stance, 0 in swing)
+    at stride phases tau, for a gait of one swing per stride."""
+    from .normative import load_normative
+
+    ref = load_normative()
+    (s0, s1, _), = tpl.swings
+    stance = 1.0 - (s1 - s0)
+    out = np.zeros((len(tau), 2))
+    for f, shift in enumerate((0.0, 0.5)):
+        u = np.mod(tau + shift - s1, 1.0) / stance  # fraction of the stance since landing
+        out[:, f] = np.where(u <= 1.0, np.interp(100.0 * u, ref.stance_percent, ref.force_mean), 0.0)
+    return out
+
+
+def _people_bob(force: np.ndarray, gravity: float, period: float) -> np.ndarray:
+    """(n,) zero-mean vertical path, m, of a body whose total vertical ground force over one
+    period (s) is ``force`` (n,) scaled to a mean of one body weight: ÿ = g (F / F̄ − 1),
+    integrated twice (periodic, in the frequency domain)."""
+    n = len(force)
+    omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=period / n)
+    spec = np.fft.rfft(gravity * (force / force.mean() - 1.0))
+    spec[0] = 0.0
+    spec[1:] /= -(omega[1:] ** 2)
+    return np.fft.irfft(spec, n)
 
 
 def _in_stance(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:

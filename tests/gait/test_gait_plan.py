@@ -620,3 +620,60 @@ def test_share_hold_keeps_both_feet_at_half_the_load(body, tmp_path):
     bad.write_text(yaml.safe_dump({**raw, "share_hold": 0.9}))
     with pytest.raises(ValueError, match="share_hold"):
         load_template("legs-together", bad)
+
+
+def test_people_load_puts_people_s_force_under_the_feet(body, tmp_path):
+    """``people_load``: on the template's own poses (COM by the body's mass distribution,
+    band-limited as the template's load), M (g + ÿ_COM) is people's summed per-foot force
+    (the normative curve on each foot's stance, scaled to a mean of one body weight), and
+    each foot's contact springs, at the depths its joint angles realise (the kernel's
+    contact kinematics), carry that foot's share of it; the bob's double integral against
+    a closed form; the option needs pad_compression and a gait of one swing per stride."""
+    import yaml
+
+    from bridgewalk_env.config import default_config_path
+    from bridgewalk_env.gait.template import LOAD_HARMONICS, _people_bob, _people_forces, load_template, template_angles
+
+    raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
+    p = tmp_path / "people.yaml"
+    p.write_text(yaml.safe_dump({**raw, "pad_compression": True, "force_through_com": True, "people_load": True}))
+    tpl, st = load_template("normal", p)
+    n = 400
+    tau, psi, hip = template_angles(tpl, body, st["step_length"], n, st["step_time"])
+    people = _people_forces(tpl, tau)  # (n, 2) body weights
+    assert people[:, 0].max() > 1.0 and (people > 0.05).all(axis=1).mean() > 0.15  # an M-shape, double support
+    k = body.config.contact.stiffness
+    q = np.zeros((n, 9))
+    q[:, 3:6], q[:, 6:9] = psi, np.roll(psi, -n // 2, axis=0)
+    springs, com = np.zeros((n, 2)), np.zeros(n)
+    for i in range(n):
+        q[i, :2] = hip[i] - body.point_position(q[i], "torso", body.tree.pp[1])
+        pos, _ = body.contact_point_states(q[i], np.zeros(9))
+        springs[i] = k * np.maximum(0.0, -pos[:, 1]).reshape(2, 2).sum(axis=1)
+        com[i] = body.center_of_mass(q[i])[0][1]
+    omega = 2 * np.pi * np.fft.rfftfreq(n, d=2 * st["step_time"] / n)
+
+    def band(x):
+        spec = np.fft.rfft(x)
+        spec[LOAD_HARMONICS + 1:] = 0.0
+        return np.fft.irfft(spec, n)
+
+    load = body.total_mass * (body.gravity + band(np.fft.irfft(-(omega**2) * np.fft.rfft(com), n)))
+    total = people.sum(axis=1)
+    np.testing.assert_allclose(load, body.weight * band(total / total.mean()), atol=0.02 * body.weight)
+    np.testing.assert_allclose(springs.sum(axis=1), load, atol=0.02 * body.weight)
+    np.testing.assert_allclose(springs, load[:, None] * people / total[:, None], atol=0.02 * body.weight)
+    # the double integral: F = 1 + A cos(2 pi j t / P) moves the body by -g A cos(...) / (2 pi j / P)^2
+    period, j, amp = 1.1, 3, 0.2
+    t = np.arange(n) * period / n
+    w = 2 * np.pi * j / period
+    np.testing.assert_allclose(_people_bob(1.0 + amp * np.cos(w * t), 9.81, period), -9.81 * amp * np.cos(w * t) / w**2,
+                               atol=1e-12)
+    for bad, match in (({"people_load": True}, "people_load needs pad_compression"),):
+        p.write_text(yaml.safe_dump({**raw, **bad}))
+        with pytest.raises(ValueError, match=match):
+            load_template("normal", p)
+    lt = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
+    p.write_text(yaml.safe_dump({**lt, "pad_compression": True, "people_load": True}))
+    with pytest.raises(ValueError, match="people_load needs one swing per stride"):
+        load_template("legs-together", p)
