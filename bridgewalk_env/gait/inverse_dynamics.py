@@ -196,7 +196,11 @@ class CostWeights:
     maxima per footstep beyond one. ``grf_shape`` (per body weight) on the RMS difference
     between each complete stance's vertical force over % stance and people's mean
     (Gutenberg 2021): it holds the M-shape, the peaks, the trough and the ripple at once
-    and, unlike ``ripple``'s count, changes smoothly with the plan. ``angles`` on how far
+    and, unlike ``ripple``'s count, changes smoothly with the plan. ``grf_ap`` (per body
+    weight) the same for the horizontal force against people's (Fukuchi 2018, + forward):
+    in double support the two feet must not push against each other (the legs' hip torques
+    can squeeze the ground with ±0.5 BW that the vertical force does not show, and the
+    baseline, limited to 250 N m, cannot give it). ``angles`` on how far
     the plan's right-leg joint angles over the stride (0 % = its first planned touchdown,
     ``GaitPlan.touchdowns[0]``) lie outside people's mean ± 1 SD (Fukuchi 2018), in SDs:
     the RMS over the stride and the three joints of max(0, |ψ − mean| / SD − 1) (a band of
@@ -227,6 +231,7 @@ class CostWeights:
     bob: float = 0.0
     bob_bumps: float = 0.0
     grf_shape: float = 0.0
+    grf_ap: float = 0.0
     angles: float = 0.0
     rolling: float = 0.0
     footsteps: int = 2
@@ -304,7 +309,8 @@ SUPPORT_MIN = 0.3
 FAIL_COST = 1e6  # a diverged or fallen footstep: large and finite, so DE keeps going
 
 
-LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps", "grf_shape", "angles", "rolling")
+LOAD_TERMS = ("stance", "double_support", "ripple", "dlf", "bob", "bob_bumps", "grf_shape", "grf_ap", "angles",
+              "rolling")
 
 
 def normative_angle_excess(plan: GaitPlan) -> float:
@@ -329,7 +335,8 @@ def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict
 
     nm = load_normative()
     m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, weights.footsteps,
-                           reference=(nm.stance_percent, nm.force_mean))
+                           reference=(nm.stance_percent, nm.force_mean),
+                           reference_ap=(nm.fx_stance_percent, nm.fx_mean))
     timing = nm.timing
     return {
         "stance": (weights.stance * (m["stance_fraction"] - timing["stance_fraction"]["mean"])) ** 2,
@@ -340,6 +347,7 @@ def _load_terms(plan: GaitPlan, body: HumanBody, weights: CostWeights, sim: dict
         "bob": (weights.bob * m["bob_deviation"]) ** 2,
         "bob_bumps": (weights.bob_bumps * m["extra_bumps"]) ** 2,
         "grf_shape": (weights.grf_shape * m["force_deviation"]) ** 2,
+        "grf_ap": (weights.grf_ap * m["ap_deviation"]) ** 2,
         "angles": (weights.angles * normative_angle_excess(plan)) ** 2 if weights.angles > 0 else 0.0,
         "rolling": (weights.rolling * cop_backward_travel(sim["t"], pos, sim["grf"], body.weight, plan.step_time,
                                                           weights.footsteps)) ** 2 if weights.rolling > 0 else 0.0,

@@ -293,7 +293,7 @@ BOB_RANGE = (0.03, 0.05)
 
 
 def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footsteps: int,
-                       mean_window: float = 0.01, reference=None) -> dict[str, float]:
+                       mean_window: float = 0.01, reference=None, reference_ap=None) -> dict[str, float]:
     """The load of a walked plan over its judged footsteps, for the gait cost.
 
     Over whole footsteps from the start (``footsteps`` × ``step_time``), on ``mean_window``
@@ -313,7 +313,11 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     - ``force_deviation``: with ``reference``, the RMS over % stance of each complete
       stance's vertical force minus the reference profile (BW), the mean over the complete
       stances (1.0, a whole body weight, when none is complete: the plan never lifts a foot
-      and lands it again inside the window); NaN without ``reference``.
+      and lands it again inside the window); NaN without ``reference``;
+    - ``ap_deviation``: the same for the horizontal (fore-aft, + forward) force against
+      ``reference_ap`` (NaN without it): a person's brakes ≈ 0.15 BW after heel strike and
+      pushes off ≈ 0.2 BW, and two feet pushing against each other in double support (an
+      internal force the legs' torques make, invisible in the vertical force) are far from it.
 
     Parameters
     ----------
@@ -331,6 +335,9 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     reference : (percent (m,), force (m,)), optional
         A person's vertical force of one foot over % stance, BW (e.g. the Gutenberg mean of
         :func:`bridgewalk_env.gait.normative.load_normative`).
+    reference_ap : (percent (k,), force (k,)), optional
+        A person's horizontal force of one foot over % stance, BW, + forward (e.g. the
+        Fukuchi mean, ``NormativeGait.fx_mean``).
     """
     t, q, g = (np.asarray(a, dtype=float) for a in (t, q, grf_points))
     dt = t[1] - t[0]
@@ -339,17 +346,16 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     feet = g[:n].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy)
     feet = feet.reshape(-1, w, 2, 2).mean(axis=1)
     loaded = feet_loaded(feet, weight)
-    extra, deviations = 0, []
-    if reference is not None:
-        pct, ref = (np.asarray(v, dtype=float) for v in reference)
+    extra = 0
+    references = {1: reference, 0: reference_ap}  # force component: vertical, horizontal
+    deviations = {c: [] for c in references}
     for f in (0, 1):
         for a, b in _runs(loaded[:, f]):
             if a > 0 and b < loaded.shape[0]:
-                fy = feet[a:b, f, 1] / weight
-                extra += max(0, force_shape(fy)["n_maxima"] - 2)
-                if reference is not None:
-                    walked = np.interp(pct, np.linspace(0.0, 100.0, fy.size), fy)
-                    deviations.append(float(np.sqrt(np.mean((walked - ref) ** 2))))
+                extra += max(0, force_shape(feet[a:b, f, 1] / weight)["n_maxima"] - 2)
+                for c, ref in references.items():
+                    if ref is not None:
+                        deviations[c].append(_profile_rms(feet[a:b, f, c] / weight, *ref))
     tm = t[:n:w]
     fit = fit_harmonics(tm, feet[:, :, 1].sum(axis=1), 1.0 / step_time, 5, weight=weight)
     dlf_excess = float(sum(max(0.0, a - DLF_MAX) for a in fit.alpha[1:4]))
@@ -364,7 +370,22 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     return {"stance_fraction": float(loaded.mean()), "double_support": float(np.mean(loaded[:, 0] & loaded[:, 1])),
             "extra_maxima": float(extra), "dlf_excess": dlf_excess, "bob_deviation": float(np.mean(devs)),
             "extra_bumps": float(bumps) / footsteps,
-            "force_deviation": (float(np.mean(deviations)) if deviations else 1.0) if reference is not None else math.nan}
+            "force_deviation": _mean_deviation(deviations[1], reference),
+            "ap_deviation": _mean_deviation(deviations[0], reference_ap)}
+
+
+def _profile_rms(force, percent, ref) -> float:
+    """RMS over ``percent`` (m,) of ``force`` (k,) stretched over 0–100 % minus ``ref`` (m,)."""
+    walked = np.interp(np.asarray(percent, dtype=float), np.linspace(0.0, 100.0, force.size), force)
+    return float(np.sqrt(np.mean((walked - np.asarray(ref, dtype=float)) ** 2)))
+
+
+def _mean_deviation(deviations: list[float], reference) -> float:
+    """The mean of the stances' deviations; 1.0 (a whole body weight) when no stance was
+    complete, NaN without a reference."""
+    if reference is None:
+        return math.nan
+    return float(np.mean(deviations)) if deviations else 1.0
 
 
 

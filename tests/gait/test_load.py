@@ -246,14 +246,15 @@ def test_the_load_terms_of_j_are_off_by_default_and_wired_to_their_measures():
     j0, t0 = footstep_cost(plan, body, details=True)
     assert all(t0[k] == 0.0 for k in LOAD_TERMS)
     w = CostWeights(stance=2.0, double_support=3.0, ripple=0.5, dlf=4.0, bob=50.0, bob_bumps=1.5, grf_shape=2.5,
-                    angles=0.7, rolling=3.0)
+                    grf_ap=1.5, angles=0.7, rolling=3.0)
     j1, t1 = footstep_cost(plan, body, w, details=True)
     sim = simulate_plan(plan, body, 2.0)
     nm = load_normative()
     m = plan_load_measures(sim["t"], sim["q"], sim["grf"], body.weight, plan.step_time, 2,
-                           reference=(nm.stance_percent, nm.force_mean))
+                           reference=(nm.stance_percent, nm.force_mean), reference_ap=(nm.fx_stance_percent, nm.fx_mean))
     timing = nm.timing
     assert t1["grf_shape"] == pytest.approx((2.5 * m["force_deviation"]) ** 2)
+    assert t1["grf_ap"] == pytest.approx((1.5 * m["ap_deviation"]) ** 2) and t1["grf_ap"] > 0
     assert t1["angles"] == pytest.approx((0.7 * normative_angle_excess(plan)) ** 2)
     assert t1["grf_shape"] > 0 and t1["angles"] > 0
     assert t1["stance"] == pytest.approx((2.0 * (m["stance_fraction"] - timing["stance_fraction"]["mean"])) ** 2)
@@ -290,6 +291,28 @@ def test_force_deviation_is_the_rms_against_a_reference_profile():
     flat = np.zeros_like(g)
     flat[:, :, 1] = 0.25 * W
     assert plan_load_measures(t, q, flat, W, 0.55, 6, reference=(pct, shape(pct / 100.0)))["force_deviation"] == 1.0
+
+
+def test_ap_deviation_is_the_rms_of_the_horizontal_force_against_a_reference():
+    """The horizontal counterpart of ``force_deviation``: a walk whose feet push forward with
+    0.2 of their vertical force matches 0.2 × its own stretched shape, and against a zero
+    reference deviates by that profile's RMS; a foot pushing 0.1 BW harder everywhere is
+    0.1 BW off; without ``reference_ap`` NaN (the vertical measure unchanged)."""
+    from bridgewalk_env.gait.load import plan_load_measures
+
+    t, q, g = _points_record(stance=0.62, n_strides=3)
+    g[:, :, 0] = 0.2 * g[:, :, 1]
+    shape = lambda u: np.sin(np.pi * u) * (0.75 + 0.45 * np.sin(2 * np.pi * u) ** 2)  # noqa: E731
+    pct = np.linspace(0.0, 100.0, 51)
+    u0 = optimize.brentq(lambda u: shape(u) - 0.05, 0.0, 0.2)
+    stretched = 0.2 * shape(u0 + (1.0 - 2.0 * u0) * pct / 100.0)
+    m = plan_load_measures(t, q, g, W, 0.55, 6)
+    assert np.isnan(m["ap_deviation"])
+    assert plan_load_measures(t, q, g, W, 0.55, 6, reference_ap=(pct, stretched))["ap_deviation"] < 0.01
+    zero = plan_load_measures(t, q, g, W, 0.55, 6, reference_ap=(pct, np.zeros_like(pct)))["ap_deviation"]
+    assert zero == pytest.approx(np.sqrt(np.mean(stretched**2)), abs=0.005)
+    assert plan_load_measures(t, q, g, W, 0.55, 6, reference_ap=(pct, stretched - 0.1))["ap_deviation"] == \
+        pytest.approx(0.1, abs=0.01)
 
 
 def test_normative_angle_excess_is_zero_inside_one_sd_and_counts_sds_outside():
