@@ -252,3 +252,19 @@ def test_simulate_reports_the_walking_load_and_draws_it_beside_people(capsys, tm
     assert (tmp_path / "plots" / "gait_vs_people.png").stat().st_size > 10_000
     code, out, _ = run(capsys, "simulate", "--gait", "normal", "--steps", "3", "--json")
     assert json.loads(out)["gait_load"] is None  # too short to measure after 4 footsteps
+
+
+def test_gait_optimize_takes_the_recombination(capsys, tmp_path):
+    """--recombination reaches DE and the record; outside (0, 1] it is refused, naming it,
+    before any work (no file)."""
+    from bridgewalk_env.gait.library import load_gait
+
+    target = tmp_path / "g.json"
+    args = ("--maxiter", "1", "--popsize", "2", "--workers", "1", "--joint-range", "0.5")
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", "--continue", *args, "--recombination", "0.2",
+                       "--out", str(target))
+    assert code == 0, err
+    assert load_gait(target).meta["optimisation"]["settings"]["recombination"] == 0.2
+    bad = tmp_path / "bad.json"
+    code, _, err = run(capsys, "gait", "optimize", "--gait", "normal", *args, "--recombination", "1.5", "--out", str(bad))
+    assert code == 2 and "recombination must lie in (0, 1]" in err and not bad.exists()

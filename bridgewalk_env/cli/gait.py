@@ -30,6 +30,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     _de_arguments(p, maxiter=80, popsize=8, seed=1, workers=-1, per="parameter")
     p.add_argument("--joint-range", type=float, default=6.0,
                    help="half-width of the search box around each supporting point, deg (default 6)")
+    p.add_argument("--recombination", type=float, default=0.8,
+                   help="DE crossover probability in (0, 1] (default 0.8; a low value moves few supporting "
+                        "points per trial: polishing a good start)")
     first = p.add_mutually_exclusive_group()
     first.add_argument("--continue", dest="resume", action="store_true",
                        help="start from the shipped gait file (box centred on it) instead of the template")
@@ -79,7 +82,8 @@ def _optimize(args: argparse.Namespace) -> int:
     from bridgewalk_env.gait.library import load_gait, save_gait
     from bridgewalk_env.gait.optimize import DESettings, optimize_gait
 
-    settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range)
+    settings = DESettings(maxiter=args.maxiter, popsize=args.popsize, seed=args.seed, joint_range_deg=args.joint_range,
+                          recombination=args.recombination)
     weights = _cost_weights(args.weight)
     start = previous = None
     if args.resume or args.start:

@@ -49,6 +49,8 @@ class DESettings:
             raise ValueError(f"maxiter must be >= 1 and popsize >= 2, got {self.maxiter}, {self.popsize}")
         if not 0 < self.joint_range_deg <= 30:
             raise ValueError(f"joint_range_deg must lie in (0, 30], got {self.joint_range_deg}")
+        if not 0 < self.recombination <= 1:
+            raise ValueError(f"recombination must lie in (0, 1], got {self.recombination}")
 
 
 def parameter_bounds(plan: GaitPlan, settings: DESettings) -> list[tuple[float, float]]:
