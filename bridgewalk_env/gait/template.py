@@ -94,8 +94,9 @@ class GaitTemplate:
     share_hold : float
         With ``pad_compression``: the middle fraction of each double support over which the
         two feet carry half the load each (the smoothstep handover takes the rest; 0: the
-        whole double support, in [0, 0.8]). A person bringing the feet together stands on
-        both for a while.
+        whole double support, in [0, 0.8]; a foot that only taps the ground carries ½ over
+        the middle ``share_hold`` of its tap). A person bringing the feet together stands
+        on both for a while.
     people_load : bool
         With ``pad_compression``, for a gait of one swing per stride: the body's vertical
         load is people's. Each foot carries the normative per-foot vertical force at the
@@ -524,7 +525,8 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
     support a smoothstep from the trailing foot to the leading one (the foot that landed
     last), from its landing to the trailing foot's lift-off (held at ½ over the middle
     ``share_hold`` of it); a foot that only taps the ground (it lifts again before the other
-    foot does: the joining foot of the legs-together gait) carries ½ sin²(π u) over its tap."""
+    foot does: the joining foot of the legs-together gait) carries ½ sin²(π u) over its tap
+    (with ``share_hold``: ½ over the middle ``share_hold`` of the tap, smoothsteps either side)."""
     n = len(tau)
     stance = np.zeros((n, 2), dtype=bool)
     since, until = np.zeros((n, 2)), np.zeros((n, 2))
@@ -541,9 +543,22 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
             share[i, lead] = _held_smooth(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.5
         else:  # a tap: the foot that landed lifts again first, its load rises and falls
             span = since[i, lead] + until[i, lead]
-            share[i, lead] = 0.5 * np.sin(np.pi * since[i, lead] / span) ** 2 if span > 0 else 0.0
+            share[i, lead] = 0.5 * _held_bump(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.0
         share[i, 1 - lead] = 1.0 - share[i, lead]
     return share
+
+
+def _held_bump(u: float, hold: float) -> float:
+    """0 → 1 → 0 over u in [0, 1]: sin²(π u) (``hold`` 0), else a smoothstep up over the
+    first (1 − hold)/2, 1 over the middle ``hold``, a smoothstep down over the last."""
+    if hold <= 0.0:
+        return float(np.sin(np.pi * u) ** 2)
+    ramp = 0.5 * (1.0 - hold)
+    if u < ramp:
+        return float(_smooth(u / ramp))
+    if u > 1.0 - ramp:
+        return float(_smooth((1.0 - u) / ramp))
+    return 1.0
 
 
 def _held_smooth(u: float, hold: float) -> float:

@@ -616,6 +616,12 @@ def test_share_hold_keeps_both_feet_at_half_the_load(body, tmp_path):
     tap = (tau > 0.50) & (tau < 0.54)
     assert shares[0.0][tap, 1].max() == pytest.approx(0.5, abs=1e-3)
     assert shares[0.0][tap, 1][[0, -1]].max() < 0.01
+    # with the hold the tapping foot carries half over the middle half of its tap, still
+    # rising from and falling to 0 (continuous)
+    tap_middle = np.abs(tau - 0.52) < 0.01 - 1e-9
+    np.testing.assert_allclose(shares[0.5][tap_middle, 1], 0.5, atol=1e-12)
+    assert shares[0.5][tap, 1][[0, -1]].max() < 0.01
+    assert (shares[0.5][tap, 1] >= 0.3).mean() > (shares[0.0][tap, 1] >= 0.3).mean() + 0.15
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump({**raw, "share_hold": 0.9}))
     with pytest.raises(ValueError, match="share_hold"):
