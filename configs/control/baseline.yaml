@@ -33,11 +33,15 @@ normal:
     swing_velocity_gain: 0.0395 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
-  kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
-  kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad
+  # walker-load branch: plan lt5 (template with pad_compression, force_through_com,
+  # share_hold 0.5 holding the tap, n_points 32, lead double support 0.08 stride; a DE round
+  # kept it) on the heel pad; `MAXITER=12 bash tools/walker_load/tune_lt.sh 3` (graded, 3
+  # perturbed starts, 16 footsteps, from lt4's gains): score 0.239 -> 0.693, 290 s on two cores
+  kp: {hip: 967.4694, knee: 2190.3271, ankle: 684.8687}    # N m/rad
+  kd: {hip: 59.7760, knee: 105.5096, ankle: 5.5914}        # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1105.5173         # N m/rad
-    torso_kd: 73.6788           # N m s/rad
-    swing_velocity_gain: 0.0648 # rad per m/s
+    torso_kp: 989.1122         # N m/rad
+    torso_kd: 121.5757          # N m s/rad
+    swing_velocity_gain: 0.1756 # rad per m/s
     plan_torso: true            # hold the torso at the plan's pitch (inverse dynamics), not upright

@@ -9,8 +9,8 @@ step_length: 0.55        # m, the bridge panel a: both feet land on the same dec
 n_points: 32             # supporting points per joint per stride (eq. 11): 20 left the quick
                          # swings and the tap to the spline's overshoot (slip 25 cm under ID; 32: 12 cm)
 swings:                  # right leg: leads in the first footstep, joins in the second
-  - [0.10, 0.26, 1.0]    # (heel pad: the joining foot stands 0.16 stride = 0.29 s beside the
-  - [0.80, 0.94, 1.0]    # other before it leads: both feet >= 0.3 BW for 110-120 ms under ID)
+  - [0.08, 0.22, 1.0]    # (heel pad: the joining foot stands 0.14 stride = 0.25 s beside the
+  - [0.80, 0.94, 1.0]    # other before it leads, and the lead double support is 0.08 stride)
 heel_pitch_deg: 2.0
 toe_pitch_deg: -55.0     # the trailing heel lifts while the leading foot lands
 heel_rocker: 0.03
