@@ -27,6 +27,8 @@ import numpy as np
 
 from ..human.body import HumanBody
 from .library import check_gait
+from .template_load import (LOAD_HARMONICS, PAD_ITERATIONS, centre_of_pressure, com_x_through_cop, held_bump,
+                            held_smooth, people_bob, people_forces, smoothstep, sole_depth)
 
 __all__ = ["GaitTemplate", "load_template", "template_angles", "template_plan"]
 
@@ -74,7 +76,7 @@ class GaitTemplate:
         default, see :func:`_hip_offset`).
     pad_compression : bool
         Sink each stance foot into the ground by the depth its share of the body's load
-        presses its contact springs (:func:`_sole_depth`), so that the planned kinematics
+        presses its contact springs (:func:`~.template_load.sole_depth`), so that the planned kinematics
         and the vertical forces agree: the load is M (g + ÿ) of the whole body's centre of
         mass on the template's own path (legs included, :data:`LOAD_HARMONICS` per stride),
         shared between the feet by a smoothstep over each double support
@@ -87,7 +89,7 @@ class GaitTemplate:
         one for which the ground force points at the centre of mass (no moment about it,
         so an upright torso stays upright): ẍ = (F_y / M)(x − x_cop) / y + L̇ / (M y), the
         last term the moment the swinging legs' angular momentum L needs, on the periodic
-        path that advances two step lengths per stride (:func:`_com_x_through_cop`), with
+        path that advances two step lengths per stride (:func:`~.template_load.com_x_through_cop`), with
         the centre of pressure of the feet's point loads at the template's depths. The
         inverted-pendulum speed change (slowest at mid-stance, braking then propulsion)
         comes out of it.
@@ -100,9 +102,9 @@ class GaitTemplate:
     people_load : bool
         With ``pad_compression``, for a gait of one swing per stride: the body's vertical
         load is people's. Each foot carries the normative per-foot vertical force at the
-        same fraction of its stance (:func:`_people_forces`), their sum, scaled to a mean of
+        same fraction of its stance (:func:`~.template_load.people_forces`), their sum, scaled to a mean of
         one body weight, is M (g + ÿ) of the whole body's centre of mass: the COM's
-        vertical path is its periodic double integral (:func:`_people_bob`), placed as high
+        vertical path is its periodic double integral (:func:`~.template_load.people_bob`), placed as high
         as the stance legs reach (``hip_harmonics`` and ``bob_scale`` unused), and each
         foot's share of the load is its force over the sum (not a smoothstep).
     """
@@ -213,12 +215,6 @@ class _TemplateConfig:
             raise ValueError(f"hip_harmonics must lie in [1, 40], got {self.hip_harmonics}")
 
 
-def _smooth(s):
-    """C¹ ramp 0 → 1 on [0, 1] (smoothstep)."""
-    s = np.clip(s, 0.0, 1.0)
-    return s * s * (3.0 - 2.0 * s)
-
-
 def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
     """Ankle position (n, 2) and foot pitch (n,) of the right foot over the stride phases tau."""
     cfg = body.config
@@ -243,23 +239,23 @@ def _foot_path(tpl: GaitTemplate, tau: np.ndarray, body: HumanBody, a: float):
             toe_pitch = tpl.toe_pitch * _rocker_scale(tpl, _since_landing(tpl, s0))  # the stance before
             p_start = _rocker_ankle(toe, toe_pitch, x0, cfg.ankle_height)
             p_end = _rocker_ankle(heel, tpl.heel_pitch, x0 + adv * a, cfg.ankle_height)
-            ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * _smooth(u)
-            descent = _smooth(u) if tpl.smooth_descent else u
+            ankle[i, 0] = p_start[0] + (p_end[0] - p_start[0]) * smoothstep(u)
+            descent = smoothstep(u) if tpl.smooth_descent else u
             # lift: sin² bump with its peak moved to lift_peak (u ** p = ½ there)
             bump = np.sin(np.pi * u ** (np.log(0.5) / np.log(tpl.lift_peak))) ** 2
             ankle[i, 1] = p_start[1] + (p_end[1] - p_start[1]) * descent + tpl.lift * bump
-            pitch[i] = toe_pitch + (tpl.heel_pitch - toe_pitch) * _smooth(u)
+            pitch[i] = toe_pitch + (tpl.heel_pitch - toe_pitch) * smoothstep(u)
             continue
         # stance: time since the last landing and until the next lift-off
         since = _since_landing(tpl, t)
         until = min(((s0 - t) % 1.0) for (s0, s1, _) in tpl.swings)
         k = _rocker_scale(tpl, since + until)  # a foot that only taps the ground rolls less
         if since < k * tpl.heel_rocker:  # heel rocker: pitch heel_pitch -> 0 about the heel
-            th = tpl.heel_pitch * (1.0 - _smooth(since / (k * tpl.heel_rocker)))
+            th = tpl.heel_pitch * (1.0 - smoothstep(since / (k * tpl.heel_rocker)))
             ankle[i] = _rocker_ankle(heel, th, x0, cfg.ankle_height)
             pitch[i] = th
         elif until < k * tpl.toe_rocker:  # forefoot rocker: 0 -> toe_pitch about the toe
-            th = k * tpl.toe_pitch * (1.0 - _smooth(until / (k * tpl.toe_rocker)))
+            th = k * tpl.toe_pitch * (1.0 - smoothstep(until / (k * tpl.toe_rocker)))
             ankle[i] = _rocker_ankle(toe, th, x0, cfg.ankle_height)
             pitch[i] = th
         else:
@@ -325,14 +321,14 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     if tpl.people_load:  # the COM's path whose load is people's (the hip's, until the COM is known)
         if step_time is None:
             raise ValueError("template_angles needs step_time with people_load (the bob is ∬ (F/M − g) dt²)")
-        people_forces = _people_forces(tpl, tau)
-        bob = _people_bob(people_forces.sum(1), body.gravity, 2.0 * step_time)
+        feet_loads = people_forces(tpl, tau)  # (n, 2) body weights
+        bob = people_bob(feet_loads.sum(1), body.gravity, 2.0 * step_time)
     y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach, bob)
     if tpl.pad_compression:
         if step_time is None:
             raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
         if tpl.people_load:
-            shares = people_forces / people_forces.sum(1, keepdims=True)
+            shares = feet_loads / feet_loads.sum(1, keepdims=True)
         else:
             shares = _stance_shares(tpl, tau)
         length = cfg.toe[0] - cfg.heel[0]
@@ -345,33 +341,26 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
             spec[LOAD_HARMONICS + 1:] = 0.0  # the swinging leg's IK is not band-limited
             ydd = np.fft.irfft(-(omega**2) * spec, n)
             load = body.total_mass * (body.gravity + ydd)  # (n,) N, the body's vertical load
-            depths = [_sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)
+            depths = [sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)
                       for f, (_, pitch) in enumerate(feet)]
             lowered = [ankle - np.column_stack([np.zeros(n), d]) for (ankle, _), d in zip(feet, depths)]
             if tpl.force_through_com:
-                cop = _centre_of_pressure(cfg, lowered, [f[1] for f in feet], cfg.contact.stiffness)
+                cop = centre_of_pressure(cfg, lowered, [f[1] for f in feet], cfg.contact.stiffness)
                 spin = _angular_momentum(body, np.column_stack([x_hip, y_hip]), lowered, [f[1] for f in feet],
                                          2.0 * a, 2.0 * step_time)
                 spec = np.fft.rfft(spin)
                 spec[LOAD_HARMONICS + 1:] = 0.0
                 spin_rate = np.fft.irfft(1j * omega * spec, n)  # dL/dt, N m
-                x_com = _com_x_through_cop(load / body.total_mass, cop, com[:, 1], 2.0 * a, 2.0 * step_time,
+                x_com = com_x_through_cop(load / body.total_mass, cop, com[:, 1], 2.0 * a, 2.0 * step_time,
                                            spin_rate / (body.total_mass * com[:, 1]))
                 x_hip = x_com - (com[:, 0] - x_hip)
             # people_load: the whole body's COM (not the hip) on people's path
-            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach, None if bob is None else bob - (com[:, 1] - y_hip))
+            com_bob = None if bob is None else bob - (com[:, 1] - y_hip)
+            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach, com_bob)
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
     return tau, _leg_angles(hip, *feet[0], l1, l2), hip
-
-
-#: passes of the pad-compression loop (depths from the hip curve, the hip curve from the
-#: lowered feet)
-PAD_ITERATIONS = 3
-#: harmonics per stride of the centre of mass's height kept for the load (≈ 9 Hz at a
-#: 1.1-s stride: walking forces have little above the 4th-5th harmonic of the pace)
-LOAD_HARMONICS = 10
 
 
 def _leg_angles(hip: np.ndarray, ankle: np.ndarray, pitch: np.ndarray, l1: float, l2: float) -> np.ndarray:
@@ -400,21 +389,6 @@ def _centre_of_mass(body: HumanBody, hip: np.ndarray, ankles, pitches) -> np.nda
     return np.array([body.center_of_mass(qi)[0] for qi in _pose(body, hip, ankles, pitches)])
 
 
-def _centre_of_pressure(cfg, ankles, pitches, stiffness: float) -> np.ndarray:
-    """(n,) x of the centre of pressure of both feet's heel and toe springs, the ankles at
-    ``ankles`` (n, 2) and the feet pitched by ``pitches`` (n,) (ankle frame points
-    ``cfg.heel`` / ``cfg.toe`` rotated by the pitch; a point below y = 0 pushes with
-    k × its depth)."""
-    moment = force = 0.0
-    for ankle, pitch in zip(ankles, pitches):
-        c, s = np.cos(pitch), np.sin(pitch)
-        for px, py in (cfg.heel, cfg.toe):
-            x = ankle[:, 0] + c * px - s * py
-            f = stiffness * np.maximum(0.0, -(ankle[:, 1] + s * px + c * py))
-            moment, force = moment + f * x, force + f
-    return moment / force
-
-
 def _angular_momentum(body: HumanBody, hip: np.ndarray, ankles, pitches, advance: float,
                       period: float) -> np.ndarray:
     """(n,) angular momentum of the whole body about its centre of mass, N m s, over the
@@ -434,34 +408,6 @@ def _angular_momentum(body: HumanBody, hip: np.ndarray, ankles, pitches, advance
         v = w["vel"] - m @ w["vel"] / m.sum()
         spin[i] = float(inertia @ w["phid"] + m @ (r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0]))
     return spin
-
-
-def _com_x_through_cop(g_eff, cop, height, advance: float, period: float, extra=None) -> np.ndarray:
-    """(n,) forward path of the centre of mass over one stride for which the ground force
-    points at it: ẍ = g_eff (x − x_cop) / height (+ ``extra``, m/s²: the moment the legs'
-    swinging needs, L̇ / (M height)), periodic up to ``advance`` per ``period``
-    (x(t + period) = x(t) + advance). The linear periodic boundary problem on the n uniform
-    samples (central differences), solved directly.
-
-    Parameters
-    ----------
-    g_eff : (n,) array
-        Vertical ground force per body mass, m/s².
-    cop, height : (n,) arrays
-        Centre of pressure x and the centre of mass's height above the ground, m.
-    """
-    n = len(cop)
-    h2 = (period / n) ** 2
-    lam = g_eff / height
-    A = np.zeros((n, n))
-    i = np.arange(n)
-    A[i, i] = -2.0 - h2 * lam
-    A[i, (i + 1) % n] += 1.0
-    A[i, (i - 1) % n] += 1.0
-    b = -h2 * lam * cop + (0.0 if extra is None else h2 * np.asarray(extra))
-    b[0] += advance  # x_{-1} = x_{n-1} - advance
-    b[-1] -= advance  # x_n = x_0 + advance
-    return np.linalg.solve(A, b)
 
 
 def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach, bob=None):
@@ -484,34 +430,6 @@ def _hip_height(tpl: GaitTemplate, ankles, in_stance, x_hip, reach, bob=None):
     smooth = np.fft.irfft(spec, len(x_hip))
     smooth = smooth.mean() + tpl.bob_scale * (smooth - smooth.mean())
     return smooth - max(0.0, float(np.max(smooth - y_hip)))
-
-
-def _people_forces(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
-    """(n, 2) people's vertical force on the right and the left foot (body weights; the
-    normative mean per-foot curve at the same fraction of the foot's stance, 0 in swing)
-    at stride phases tau, for a gait of one swing per stride."""
-    from .normative import load_normative
-
-    ref = load_normative()
-    (s0, s1, _), = tpl.swings
-    stance = 1.0 - (s1 - s0)
-    out = np.zeros((len(tau), 2))
-    for f, shift in enumerate((0.0, 0.5)):
-        u = np.mod(tau + shift - s1, 1.0) / stance  # fraction of the stance since landing
-        out[:, f] = np.where(u <= 1.0, np.interp(100.0 * u, ref.stance_percent, ref.force_mean), 0.0)
-    return out
-
-
-def _people_bob(force: np.ndarray, gravity: float, period: float) -> np.ndarray:
-    """(n,) zero-mean vertical path, m, of a body whose total vertical ground force over one
-    period (s) is ``force`` (n,) scaled to a mean of one body weight: ÿ = g (F / F̄ − 1),
-    integrated twice (periodic, in the frequency domain)."""
-    n = len(force)
-    omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=period / n)
-    spec = np.fft.rfft(gravity * (force / force.mean() - 1.0))
-    spec[0] = 0.0
-    spec[1:] /= -(omega[1:] ** 2)
-    return np.fft.irfft(spec, n)
 
 
 def _in_stance(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
@@ -540,49 +458,12 @@ def _stance_shares(tpl: GaitTemplate, tau: np.ndarray) -> np.ndarray:
         lead = int(since[i, 1] < since[i, 0])
         if until[i, 1 - lead] <= until[i, lead]:  # a handover: the trailing foot lifts first
             span = since[i, lead] + until[i, 1 - lead]
-            share[i, lead] = _held_smooth(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.5
+            share[i, lead] = held_smooth(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.5
         else:  # a tap: the foot that landed lifts again first, its load rises and falls
             span = since[i, lead] + until[i, lead]
-            share[i, lead] = 0.5 * _held_bump(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.0
+            share[i, lead] = 0.5 * held_bump(since[i, lead] / span, tpl.share_hold) if span > 0 else 0.0
         share[i, 1 - lead] = 1.0 - share[i, lead]
     return share
-
-
-def _held_bump(u: float, hold: float) -> float:
-    """0 → 1 → 0 over u in [0, 1]: sin²(π u) (``hold`` 0), else a smoothstep up over the
-    first (1 − hold)/2, 1 over the middle ``hold``, a smoothstep down over the last."""
-    if hold <= 0.0:
-        return float(np.sin(np.pi * u) ** 2)
-    ramp = 0.5 * (1.0 - hold)
-    if u < ramp:
-        return float(_smooth(u / ramp))
-    if u > 1.0 - ramp:
-        return float(_smooth((1.0 - u) / ramp))
-    return 1.0
-
-
-def _held_smooth(u: float, hold: float) -> float:
-    """0 → 1 over u in [0, 1]: a smoothstep to ½ over the first (1 − hold)/2, ½ over the
-    middle ``hold``, a smoothstep to 1 over the last (1 − hold)/2 (``hold`` 0: one smoothstep)."""
-    if hold <= 0.0:
-        return float(_smooth(u))
-    ramp = 0.5 * (1.0 - hold)
-    if u < ramp:
-        return 0.5 * float(_smooth(u / ramp))
-    if u > 1.0 - ramp:
-        return 0.5 + 0.5 * float(_smooth((u - (1.0 - ramp)) / ramp))
-    return 0.5
-
-
-def _sole_depth(load, pitch, stiffness: float, length: float):
-    """Depth (n,) of a foot's lowest contact point below the surface under ``load`` (n,) N,
-    the foot pitched by ``pitch`` (n,) rad, its heel and toe points ``length`` (m) apart,
-    each a spring of ``stiffness`` (N/m): the lowest point alone while load / k is less
-    than the other point's height above it (length·|sin pitch|), both beyond (the static
-    deflection; the damper carries nothing at rest)."""
-    lift = length * np.abs(np.sin(pitch))
-    single = load / stiffness
-    return np.where(single <= lift, single, 0.5 * (single + lift))
 
 
 def _hip_x(tpl: GaitTemplate, tau: np.ndarray, a: float) -> np.ndarray:

@@ -470,8 +470,8 @@ def test_template_pad_compression_sinks_the_feet_by_their_share_of_the_load(body
     import yaml
 
     from bridgewalk_env.config import default_config_path
-    from bridgewalk_env.gait.template import (LOAD_HARMONICS, _sole_depth, _stance_shares, load_template,
-                                              template_angles)
+    from bridgewalk_env.gait.template import _stance_shares, load_template, template_angles
+    from bridgewalk_env.gait.template_load import LOAD_HARMONICS, sole_depth
 
     raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
     p = tmp_path / "pad.yaml"
@@ -503,11 +503,11 @@ def test_template_pad_compression_sinks_the_feet_by_their_share_of_the_load(body
     assert np.ptp(load) > 0.2 * body.weight  # the check means something: the load varies
     # the depth law: one point while the other is higher than load / k, both beyond; continuous
     length = 0.2
-    assert _sole_depth(np.array([700.0]), np.array([0.0]), k, length)[0] == pytest.approx(350.0 / k)
+    assert sole_depth(np.array([700.0]), np.array([0.0]), k, length)[0] == pytest.approx(350.0 / k)
     tilt = np.radians(10.0)
-    assert _sole_depth(np.array([100.0]), np.array([tilt]), k, length)[0] == pytest.approx(100.0 / k)
+    assert sole_depth(np.array([100.0]), np.array([tilt]), k, length)[0] == pytest.approx(100.0 / k)
     edge = k * length * np.sin(tilt)
-    lo, hi = _sole_depth(np.array([edge * (1 - 1e-9), edge * (1 + 1e-9)]), np.array([tilt, tilt]), k, length)
+    lo, hi = sole_depth(np.array([edge * (1 - 1e-9), edge * (1 + 1e-9)]), np.array([tilt, tilt]), k, length)
     assert hi == pytest.approx(lo, rel=1e-6)
     # off, the feet sit on the surface: other joint angles
     tau0, psi0, hip0 = template_angles(load_template("normal")[0], body, st["step_length"], n)
@@ -520,18 +520,18 @@ def test_com_path_through_the_centre_of_pressure_closed_forms():
     λ A sin ωt / (λ + ω̃²) with ω̃² the central difference's 4 sin²(ωh/2) / h²; a constant
     extra acceleration e (the legs' spin pushing forward) keeps the COM e / λ behind the
     ramp. The option needs the feet's loads: without ``pad_compression`` it is refused."""
-    from bridgewalk_env.gait.template import _com_x_through_cop
+    from bridgewalk_env.gait.template_load import com_x_through_cop
 
     n, period, advance, lam = 400, 1.1, 1.1, 12.0
     t = np.arange(n) * period / n
     ramp = advance * t / period
-    np.testing.assert_allclose(_com_x_through_cop(np.full(n, lam * 0.9), ramp, np.full(n, 0.9), advance, period),
+    np.testing.assert_allclose(com_x_through_cop(np.full(n, lam * 0.9), ramp, np.full(n, 0.9), advance, period),
                                ramp, atol=1e-12)
     w, h = 2 * np.pi * 2 / period, period / n
     w2 = 4 * np.sin(w * h / 2) ** 2 / h**2
-    x = _com_x_through_cop(np.full(n, lam), ramp + 0.03 * np.sin(w * t), np.ones(n), advance, period)
+    x = com_x_through_cop(np.full(n, lam), ramp + 0.03 * np.sin(w * t), np.ones(n), advance, period)
     np.testing.assert_allclose(x - ramp, lam * 0.03 * np.sin(w * t) / (lam + w2), atol=1e-12)
-    x = _com_x_through_cop(np.full(n, lam), ramp, np.ones(n), advance, period, extra=np.full(n, 0.6))
+    x = com_x_through_cop(np.full(n, lam), ramp, np.ones(n), advance, period, extra=np.full(n, 0.6))
     np.testing.assert_allclose(x - ramp, -0.6 / lam, atol=1e-12)  # x'' = 0 = lam (x - p) + e
 
 
@@ -593,7 +593,8 @@ def test_share_hold_keeps_both_feet_at_half_the_load(body, tmp_path):
     import yaml
 
     from bridgewalk_env.config import default_config_path
-    from bridgewalk_env.gait.template import _smooth, _stance_shares, load_template
+    from bridgewalk_env.gait.template import _stance_shares, load_template
+    from bridgewalk_env.gait.template_load import smoothstep
 
     raw = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
     tau = np.arange(2000) / 2000
@@ -608,7 +609,7 @@ def test_share_hold_keeps_both_feet_at_half_the_load(body, tmp_path):
     # the right foot's feet-together double support: it lands at 0.22 and the left lifts at 0.32
     inside = (tau > 0.22) & (tau < 0.32)
     u = (tau[inside] - 0.22) / 0.10
-    np.testing.assert_allclose(shares[0.0][inside, 0], _smooth(u), atol=1e-9)
+    np.testing.assert_allclose(shares[0.0][inside, 0], smoothstep(u), atol=1e-9)
     middle = inside & (np.abs(tau - 0.27) < 0.025)  # the middle half of it
     np.testing.assert_allclose(shares[0.5][middle], 0.5, atol=1e-12)
     assert (np.abs(shares[0.0][middle, 0] - 0.5) > 0.05).any()
@@ -638,7 +639,8 @@ def test_people_load_puts_people_s_force_under_the_feet(body, tmp_path):
     import yaml
 
     from bridgewalk_env.config import default_config_path
-    from bridgewalk_env.gait.template import LOAD_HARMONICS, _people_bob, _people_forces, load_template, template_angles
+    from bridgewalk_env.gait.template import load_template, template_angles
+    from bridgewalk_env.gait.template_load import LOAD_HARMONICS, people_bob, people_forces
 
     raw = yaml.safe_load(default_config_path("gait", "normal.yaml").read_text())
     p = tmp_path / "people.yaml"
@@ -646,7 +648,7 @@ def test_people_load_puts_people_s_force_under_the_feet(body, tmp_path):
     tpl, st = load_template("normal", p)
     n = 400
     tau, psi, hip = template_angles(tpl, body, st["step_length"], n, st["step_time"])
-    people = _people_forces(tpl, tau)  # (n, 2) body weights
+    people = people_forces(tpl, tau)  # (n, 2) body weights
     assert people[:, 0].max() > 1.0 and (people > 0.05).all(axis=1).mean() > 0.15  # an M-shape, double support
     k = body.config.contact.stiffness
     q = np.zeros((n, 9))
@@ -673,7 +675,7 @@ def test_people_load_puts_people_s_force_under_the_feet(body, tmp_path):
     period, j, amp = 1.1, 3, 0.2
     t = np.arange(n) * period / n
     w = 2 * np.pi * j / period
-    np.testing.assert_allclose(_people_bob(1.0 + amp * np.cos(w * t), 9.81, period), -9.81 * amp * np.cos(w * t) / w**2,
+    np.testing.assert_allclose(people_bob(1.0 + amp * np.cos(w * t), 9.81, period), -9.81 * amp * np.cos(w * t) / w**2,
                                atol=1e-12)
     for bad, match in (({"people_load": True}, "people_load needs pad_compression"),):
         p.write_text(yaml.safe_dump({**raw, **bad}))
