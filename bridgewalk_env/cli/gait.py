@@ -32,7 +32,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="half-width of the search box around each supporting point, deg (default 6)")
     p.add_argument("--recombination", type=float, default=0.8,
                    help="DE crossover probability in (0, 1] (default 0.8; a low value moves few supporting "
-                        "points per trial: polishing a good start)")
+                        "points per trial; on the walker-load branch 0.1 did not improve a good start either)")
     first = p.add_mutually_exclusive_group()
     first.add_argument("--continue", dest="resume", action="store_true",
                        help="start from the shipped gait file (box centred on it) instead of the template")
