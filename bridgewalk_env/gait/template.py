@@ -28,7 +28,7 @@ import numpy as np
 from ..human.body import HumanBody
 from .library import check_gait
 from .template_load import (LOAD_HARMONICS, PAD_ITERATIONS, centre_of_pressure, com_x_through_cop, held_bump,
-                            held_smooth, people_bob, people_forces, smoothstep, sole_depth)
+                            held_smooth, people_bob, people_forces, periodic_derivative, smoothstep, sole_depth)
 
 __all__ = ["GaitTemplate", "load_template", "template_angles", "template_plan"]
 
@@ -317,29 +317,25 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     in_stance = [_in_stance(tpl, tau + sh) for sh in (0.0, 0.5)]
     x_hip = _hip_x(tpl, tau, a)
     reach = np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(tpl.stance_knee))
+    if tpl.pad_compression and step_time is None:  # (people_load needs pad_compression)
+        raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
     bob = None
     if tpl.people_load:  # the COM's path whose load is people's (the hip's, until the COM is known)
-        if step_time is None:
-            raise ValueError("template_angles needs step_time with people_load (the bob is ∬ (F/M − g) dt²)")
         feet_loads = people_forces(tpl, tau)  # (n, 2) body weights
         bob = people_bob(feet_loads.sum(1), body.gravity, 2.0 * step_time)
     y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach, bob)
     if tpl.pad_compression:
-        if step_time is None:
-            raise ValueError("template_angles needs step_time with pad_compression (the load is M (g + ÿ_COM))")
         if tpl.people_load:
             shares = feet_loads / feet_loads.sum(1, keepdims=True)
         else:
             shares = _stance_shares(tpl, tau)
         length = cfg.toe[0] - cfg.heel[0]
-        omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=2.0 * step_time / n)
         ankles = [f[0] for f in feet]
         passes = PAD_ITERATIONS * (2 if tpl.force_through_com else 1)
         for _ in range(passes):  # the depths (and the forward path) move the hip curve a little: repeat
             com = _centre_of_mass(body, np.column_stack([x_hip, y_hip]), ankles, [f[1] for f in feet])
-            spec = np.fft.rfft(com[:, 1])
-            spec[LOAD_HARMONICS + 1:] = 0.0  # the swinging leg's IK is not band-limited
-            ydd = np.fft.irfft(-(omega**2) * spec, n)
+            # the swinging leg's IK is not band-limited: the load's harmonics only
+            ydd = periodic_derivative(com[:, 1], 2.0 * step_time, 2, LOAD_HARMONICS)
             load = body.total_mass * (body.gravity + ydd)  # (n,) N, the body's vertical load
             depths = [sole_depth(shares[:, f] * load, pitch, cfg.contact.stiffness, length)
                       for f, (_, pitch) in enumerate(feet)]
@@ -348,9 +344,7 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
                 cop = centre_of_pressure(cfg, lowered, [f[1] for f in feet], cfg.contact.stiffness)
                 spin = _angular_momentum(body, np.column_stack([x_hip, y_hip]), lowered, [f[1] for f in feet],
                                          2.0 * a, 2.0 * step_time)
-                spec = np.fft.rfft(spin)
-                spec[LOAD_HARMONICS + 1:] = 0.0
-                spin_rate = np.fft.irfft(1j * omega * spec, n)  # dL/dt, N m
+                spin_rate = periodic_derivative(spin, 2.0 * step_time, 1, LOAD_HARMONICS)  # dL/dt, N m
                 x_com = com_x_through_cop(load / body.total_mass, cop, com[:, 1], 2.0 * a, 2.0 * step_time,
                                            spin_rate / (body.total_mass * com[:, 1]))
                 x_hip = x_com - (com[:, 0] - x_hip)

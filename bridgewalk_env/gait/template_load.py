@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["LOAD_HARMONICS", "PAD_ITERATIONS", "centre_of_pressure", "com_x_through_cop", "held_bump", "held_smooth",
-           "people_bob", "people_forces", "smoothstep", "sole_depth"]
+           "people_bob", "people_forces", "periodic_derivative", "smoothstep", "sole_depth"]
 
 #: passes of the pad-compression loop (depths from the hip curve, the hip curve from the
 #: lowered feet)
@@ -40,16 +40,12 @@ def held_smooth(u: float, hold: float) -> float:
 
 
 def held_bump(u: float, hold: float) -> float:
-    """0 → 1 → 0 over u in [0, 1]: sin²(π u) (``hold`` 0), else a smoothstep up over the
-    first (1 − hold)/2, 1 over the middle ``hold``, a smoothstep down over the last."""
+    """0 → 1 → 0 over u in [0, 1]: sin²(π u) (``hold`` 0), else :func:`held_smooth`'s rise
+    to its hold, mirrored about u = ½ and doubled (a smoothstep up over the first
+    (1 − hold)/2, 1 over the middle ``hold``, a smoothstep down over the last)."""
     if hold <= 0.0:
         return float(np.sin(np.pi * u) ** 2)
-    ramp = 0.5 * (1.0 - hold)
-    if u < ramp:
-        return float(smoothstep(u / ramp))
-    if u > 1.0 - ramp:
-        return float(smoothstep((1.0 - u) / ramp))
-    return 1.0
+    return 2.0 * held_smooth(min(u, 1.0 - u), hold)
 
 
 def sole_depth(load, pitch, stiffness: float, length: float):
@@ -125,10 +121,22 @@ def people_forces(tpl, tau: np.ndarray) -> np.ndarray:
 def people_bob(force: np.ndarray, gravity: float, period: float) -> np.ndarray:
     """(n,) zero-mean vertical path, m, of a body whose total vertical ground force over one
     period (s) is ``force`` (n,) scaled to a mean of one body weight: ÿ = g (F / F̄ − 1),
-    integrated twice (periodic, in the frequency domain)."""
-    n = len(force)
+    integrated twice (:func:`periodic_derivative` of order −2)."""
+    return periodic_derivative(gravity * (force / force.mean() - 1.0), period, -2)
+
+
+def periodic_derivative(x: np.ndarray, period: float, order: int, harmonics: int | None = None) -> np.ndarray:
+    """(n,) the ``order``-th time derivative of the periodic samples x (n,) over one period
+    (s), in the frequency domain (× (iω)^order), keeping only the first ``harmonics``
+    harmonics if given; a negative order integrates (the mean dropped)."""
+    n = len(x)
     omega = 2.0 * np.pi * np.fft.rfftfreq(n, d=period / n)
-    spec = np.fft.rfft(gravity * (force / force.mean() - 1.0))
-    spec[0] = 0.0
-    spec[1:] /= -(omega[1:] ** 2)
+    spec = np.fft.rfft(x)
+    if harmonics is not None:
+        spec[harmonics + 1:] = 0.0
+    if order < 0:
+        spec[0] = 0.0
+        spec[1:] *= (1j * omega[1:]) ** order
+    else:
+        spec *= (1j * omega) ** order
     return np.fft.irfft(spec, n)

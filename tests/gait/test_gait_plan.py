@@ -677,10 +677,9 @@ def test_people_load_puts_people_s_force_under_the_feet(body, tmp_path):
     w = 2 * np.pi * j / period
     np.testing.assert_allclose(people_bob(1.0 + amp * np.cos(w * t), 9.81, period), -9.81 * amp * np.cos(w * t) / w**2,
                                atol=1e-12)
-    for bad, match in (({"people_load": True}, "people_load needs pad_compression"),):
-        p.write_text(yaml.safe_dump({**raw, **bad}))
-        with pytest.raises(ValueError, match=match):
-            load_template("normal", p)
+    p.write_text(yaml.safe_dump({**raw, "people_load": True}))
+    with pytest.raises(ValueError, match="people_load needs pad_compression"):
+        load_template("normal", p)
     lt = yaml.safe_load(default_config_path("gait", "legs_together.yaml").read_text())
     p.write_text(yaml.safe_dump({**lt, "pad_compression": True, "people_load": True}))
     with pytest.raises(ValueError, match="people_load needs one swing per stride"):
