@@ -20,28 +20,24 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: plan p13 (template with people_load, one DE round) on the heel pad,
-  # double support by roles; `LOAD=--load bash tools/walker_load/tune.sh 15` (graded, load
-  # factor, 4 perturbed starts, 16 footsteps, 12 generations, from tune14's gains): score
-  # 0.052 -> 0.519, 320 s on two cores
-  kp: {hip: 1748.9042, knee: 1146.8044, ankle: 476.3593}   # N m/rad
-  kd: {hip: 76.2983, knee: 28.9643, ankle: 57.4026}       # N m s/rad
+  # walker-load branch: plan q5 (p13 Powell-polished: grf_ap 10, then angles 5 in a 15-deg box), feed-forward from a steady stride; `LOAD=--load tune.sh 18` from tune17's gains
+  feedforward_from: 2
+  kp: {hip: 732.6872, knee: 3501.6562, ankle: 918.8735}   # N m/rad
+  kd: {hip: 9.3928, knee: 90.5457, ankle: 50.0543}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 955.0016         # N m/rad
-    torso_kd: 97.8039          # N m s/rad
-    swing_velocity_gain: 0.0395 # rad per m/s
+    torso_kp: 735.2169         # N m/rad
+    torso_kd: 115.6987          # N m s/rad
+    swing_velocity_gain: 0.0411 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
-  # walker-load branch: plan lt5 (template with pad_compression, force_through_com,
-  # share_hold 0.5 holding the tap, n_points 32, lead double support 0.08 stride; a DE round
-  # kept it) on the heel pad; `MAXITER=12 bash tools/walker_load/tune_lt.sh 3` (graded, 3
-  # perturbed starts, 16 footsteps, from lt4's gains): score 0.239 -> 0.693, 290 s on two cores
-  kp: {hip: 967.4694, knee: 2190.3271, ankle: 684.8687}    # N m/rad
-  kd: {hip: 59.7760, knee: 105.5096, ankle: 5.5914}        # N m s/rad
+  # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains
+  feedforward_from: 2
+  kp: {hip: 951.7502, knee: 3422.1900, ankle: 1180.0770}   # N m/rad
+  kd: {hip: 31.4515, knee: 9.5685, ankle: 12.3320}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 989.1122         # N m/rad
-    torso_kd: 121.5757          # N m s/rad
-    swing_velocity_gain: 0.1756 # rad per m/s
+    torso_kp: 1136.2502         # N m/rad
+    torso_kd: 36.6443          # N m s/rad
+    swing_velocity_gain: 0.0016 # rad per m/s
     plan_torso: true            # hold the torso at the plan's pitch (inverse dynamics), not upright

@@ -2,7 +2,8 @@ import sys, json, numpy as np
 from bridgewalk_env.sim.simulator import WalkSimulator
 from bridgewalk_env.gait.load import gait_load, person_deficits, person_measures
 from bridgewalk_env.gait.normative import load_normative
-sim = WalkSimulator("normal")
+import os
+sim = WalkSimulator("normal", ctrl_dt=float(os.environ.get("CTRL_DT", "0.01")))
 ok = []
 for seed in [None] + list(range(20)):
     sim.reset(seed=seed, perturb=seed is not None); out = sim.run(30, record=True)

@@ -5,7 +5,8 @@ import sys, numpy as np, matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from bridgewalk_env.sim.simulator import WalkSimulator
-sim = WalkSimulator("normal"); sim.reset(); out = sim.run(16, record=True); tr = out["trajectory"]
+import os
+sim = WalkSimulator("normal", ctrl_dt=float(os.environ.get("CTRL_DT", "0.01"))); sim.reset(); out = sim.run(16, record=True); tr = out["trajectory"]
 t, g, u, q = tr["t"], tr["grf"], tr["u"], tr["q"]
 T = sim.plan.step_time; sel = (t[:len(g)] > 10 * T) & (t[:len(g)] < 14 * T)
 fig, ax = plt.subplots(4, 1, figsize=(11, 12), sharex=True)
