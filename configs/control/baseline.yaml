@@ -20,15 +20,15 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: plan q5 (p13 Powell-polished: grf_ap 10, then angles 5 in a 15-deg box), feed-forward from a steady stride; `LOAD=--load tune.sh 18` from tune17's gains
+  # walker-load branch: plan q5, steady feed-forward; tune_bounded.py with knee Kp 150-500, Kd 2-40 (people's knee quasi-stiffness), from tune18's gains clipped
   feedforward_from: 2
-  kp: {hip: 732.6872, knee: 3501.6562, ankle: 918.8735}   # N m/rad
-  kd: {hip: 9.3928, knee: 90.5457, ankle: 50.0543}       # N m s/rad
+  kp: {hip: 1073.2507, knee: 412.5312, ankle: 961.5292}   # N m/rad
+  kd: {hip: 22.4322, knee: 4.5038, ankle: 58.9781}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 735.2169         # N m/rad
-    torso_kd: 115.6987          # N m s/rad
-    swing_velocity_gain: 0.0411 # rad per m/s
+    torso_kp: 1004.6451         # N m/rad
+    torso_kd: 89.3417          # N m s/rad
+    swing_velocity_gain: 0.0032 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
   # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains

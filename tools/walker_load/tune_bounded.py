@@ -5,6 +5,8 @@ PYTHONPATH=$PWD python tools/walker_load/tune_bounded.py OUT.json SEED kp_knee=1
 import sys, json, time
 from dataclasses import asdict
 import numpy as np
+import os
+GAIT = os.environ.get("GAIT", "normal")
 import bridgewalk_env.sim.tune as T
 from bridgewalk_env.control.baseline import load_baseline_gains
 from bridgewalk_env.sim.simulator import WalkSimulator
@@ -17,16 +19,17 @@ def main():
     for kv in sys.argv[3:]:
         k, v = kv.split("="); lo, hi = map(float, v.split(":")); bounds[T.GAIN_NAMES.index(k)] = (lo, hi)
     T.GAIN_BOUNDS = tuple(bounds)
-    shipped = load_baseline_gains("normal")
+    shipped = load_baseline_gains(GAIT)
     x0 = np.clip(T.vector_from_gains(shipped), [b[0] for b in bounds], [b[1] for b in bounds])
-    seeds = (None, 0, 1, 2, 3)
+    seeds = (None, 0, 1, 2, 3) if GAIT == "normal" else (None, 0, 1, 2)  # as tune.sh / tune_lt.sh
+    load = GAIT == "normal"  # the load factor's bands are normal walking's
     t0 = time.perf_counter()
-    before = T.robustness(WalkSimulator("normal", gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, True)
+    before = T.robustness(WalkSimulator(GAIT, gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, load)
     print("start (clipped)", before, flush=True)
-    gains, score, info = T.tune_baseline("normal", shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=12, popsize=6, seed=seed,
-                                         workers=-1, graded=True, load=True,
+    gains, score, info = T.tune_baseline(GAIT, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=12, popsize=6, seed=seed,
+                                         workers=-1, graded=True, load=load,
                                          callback=lambda x, convergence: print("  generation %.0f s" % (time.perf_counter() - t0), flush=True))
-    rec = {"gait": "normal", "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
+    rec = {"gait": GAIT, "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
            "gains_full": asdict(gains), "bounds": bounds, "wall_time_s": time.perf_counter() - t0}
     json.dump(rec, open(out, "w"), indent=2)
     print(json.dumps({k: rec[k] for k in ("robustness_before", "robustness", "gains")}, indent=2))
