@@ -13,7 +13,25 @@ from bridgewalk_env.sim.simulator import WalkSimulator
 
 
 
+SKIP = [k for k in os.environ.get("LOAD_SKIP", "").split(",") if k]  # deficits the gains cannot move (e.g. coverage_knee: the plan's)
+
+
+def _load_factor_without(sim, trajectory, graded=False):
+    """T.load_factor without the deficits named in LOAD_SKIP (so the rest keep a slope)."""
+    from bridgewalk_env.gait.load import gait_load, person_deficits
+    from bridgewalk_env.gait.normative import load_normative
+    try:
+        rep = gait_load(trajectory["t"], trajectory["q"], trajectory["grf"], sim.body.weight,
+                        normative=load_normative(), strikes_per_footstep=sim.strikes_per_footstep)
+    except ValueError:
+        return 0.0
+    d = float(sum(v for k, v in person_deficits(rep).items() if not any(k.startswith(s) for s in SKIP)))
+    return float(np.exp(-3.0 * d)) if graded else max(0.0, 1.0 - d)
+
+
 def main():
+    if SKIP:
+        T.load_factor = _load_factor_without
     out, seed = sys.argv[1], int(sys.argv[2])
     bounds = list(T.GAIN_BOUNDS)
     for kv in sys.argv[3:]:
@@ -30,7 +48,7 @@ def main():
                                          workers=-1, graded=True, load=load,
                                          callback=lambda x, convergence: print("  generation %.0f s" % (time.perf_counter() - t0), flush=True))
     rec = {"gait": GAIT, "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
-           "gains_full": asdict(gains), "bounds": bounds, "wall_time_s": time.perf_counter() - t0}
+           "gains_full": asdict(gains), "bounds": bounds, "load_skip": SKIP, "wall_time_s": time.perf_counter() - t0}
     json.dump(rec, open(out, "w"), indent=2)
     print(json.dumps({k: rec[k] for k in ("robustness_before", "robustness", "gains")}, indent=2))
 
