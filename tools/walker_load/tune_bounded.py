@@ -44,7 +44,7 @@ def main():
     t0 = time.perf_counter()
     before = T.robustness(WalkSimulator(GAIT, gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, load)
     print("start (clipped)", before, flush=True)
-    gains, score, info = T.tune_baseline(GAIT, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=12, popsize=6, seed=seed,
+    gains, score, info = T.tune_baseline(GAIT, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=int(os.environ.get("MAXITER", "12")), popsize=6, seed=seed,
                                          workers=-1, graded=True, load=load,
                                          callback=lambda x, convergence: print("  generation %.0f s" % (time.perf_counter() - t0), flush=True))
     rec = {"gait": GAIT, "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
