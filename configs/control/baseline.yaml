@@ -20,15 +20,15 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: plan q7 (q5 polished with grf_shape 15), steady feed-forward; tune_bounded.py (knee Kp 150-500, Kd 2-40) from tune_softknee1's gains: 0.500 -> 0.550
+  # walker-load branch: softknee6: tune_bounded from softknee4 without the coverage deficit in the load factor
   feedforward_from: 2
-  kp: {hip: 905.1519, knee: 452.9195, ankle: 1271.2666}   # N m/rad
-  kd: {hip: 21.8394, knee: 4.6222, ankle: 56.0826}       # N m s/rad
+  kp: {hip: 857.9844, knee: 461.3124, ankle: 764.8658}   # N m/rad
+  kd: {hip: 36.9574, knee: 6.8029, ankle: 38.6433}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1465.1757         # N m/rad
-    torso_kd: 102.2966          # N m s/rad
-    swing_velocity_gain: 0.1035 # rad per m/s
+    torso_kp: 1152.9486         # N m/rad
+    torso_kd: 17.8160          # N m s/rad
+    swing_velocity_gain: 0.1258 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
   # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains
