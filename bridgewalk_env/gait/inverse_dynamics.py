@@ -122,8 +122,8 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     vertical load rising through 5 % of body weight after at least 0.1 s unloaded, so a
     contact bounce is not a landing). Each stride phase is taken the first time the plan
     lands there: over the first stride from the plan's start (the plan is periodic only
-    to J, so later strides land a little later: normal 0.097 in the first stride,
-    0.098-0.110 in the next three), and from the second stride for a landing the first
+    to J, so later strides land a little apart: normal 0.978 in the first stride, 0.990
+    in the second), and from the second stride for a landing the first
     cannot show — both feet count as down when the walk starts, so a foot that lands
     within 0.1 s of the start (legs-together: the joining foot at phase ≈ 0) is not
     seen landing there.

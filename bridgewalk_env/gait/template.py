@@ -27,7 +27,6 @@ import numpy as np
 
 from ..human.body import HumanBody
 from .library import check_gait
-from .template_pivot import in_toe_rocker, people_knee, pivot_feet
 from .template_load import (LOAD_HARMONICS, PAD_ITERATIONS, centre_of_pressure, com_x_through_cop, held_bump,
                             held_smooth, people_bob, people_forces, periodic_derivative, smoothstep, sole_depth)
 
@@ -108,11 +107,6 @@ class GaitTemplate:
         vertical path is its periodic double integral (:func:`~.template_load.people_bob`), placed as high
         as the stance legs reach (``hip_harmonics`` and ``bob_scale`` unused), and each
         foot's share of the load is its force over the sum (not a smoothstep).
-    pivot_knee : bool
-        The forefoot rocker made from the leg (:mod:`.template_pivot`): the trailing foot
-        pivots on its toe only as far as the leg needs to reach the ankle with people's knee
-        flexion at the same fraction of the stance (not on the fixed pitch schedule); the
-        hip's level is set by the legs outside their forefoot rockers.
     """
 
     swings: tuple[tuple[float, float, float], ...]
@@ -133,7 +127,6 @@ class GaitTemplate:
     force_through_com: bool = False
     share_hold: float = 0.0
     people_load: bool = False
-    pivot_knee: bool = False
 
 
 def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
@@ -155,8 +148,7 @@ def load_template(name: str, path=None) -> tuple[GaitTemplate, dict]:
                        cfg.heel_rocker, cfg.toe_rocker, cfg.lift, deg(cfg.stance_knee_deg),
                        cfg.hip_harmonics, cfg.lift_peak, cfg.smooth_descent, cfg.bob_scale,
                        cfg.speed_swing, cfg.slow_phase, cfg.hip_lead, bool(cfg.pad_compression),
-                       bool(cfg.force_through_com), float(cfg.share_hold), bool(cfg.people_load),
-                       bool(cfg.pivot_knee))
+                       bool(cfg.force_through_com), float(cfg.share_hold), bool(cfg.people_load))
     return tpl, {"step_time": cfg.step_time, "step_length": cfg.step_length, "n_points": cfg.n_points}
 
 
@@ -188,7 +180,6 @@ class _TemplateConfig:
     force_through_com: bool = False
     share_hold: float = 0.0
     people_load: bool = False
-    pivot_knee: bool = False
 
     def __post_init__(self) -> None:
         from ..config import check_positive, check_range
@@ -332,14 +323,7 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
     if tpl.people_load:  # the COM's path whose load is people's (the hip's, until the COM is known)
         feet_loads = people_forces(tpl, tau)  # (n, 2) body weights
         bob = people_bob(feet_loads.sum(1), body.gravity, 2.0 * step_time)
-    support = in_stance
-    if tpl.pivot_knee:  # the forefoot rockers follow the legs: the hip level is set by the rest
-        support = [st & ~in_toe_rocker(tpl, tau + sh) for st, sh in zip(in_stance, (0.0, 0.5))]
-        reach_people = [np.sqrt(l1**2 + l2**2 + 2 * l1 * l2 * np.cos(people_knee(tpl, tau + sh))) for sh in (0.0, 0.5)]
-        template_feet = feet
-    y_hip = _hip_height(tpl, [f[0] for f in feet], support, x_hip, reach, bob)
-    if tpl.pivot_knee:
-        feet = pivot_feet(tpl, tau, template_feet, np.column_stack([x_hip, y_hip]), reach_people, [0.0, 0.0], cfg)
+    y_hip = _hip_height(tpl, [f[0] for f in feet], in_stance, x_hip, reach, bob)
     if tpl.pad_compression:
         if tpl.people_load:
             shares = feet_loads / feet_loads.sum(1, keepdims=True)
@@ -366,10 +350,7 @@ def template_angles(tpl: GaitTemplate, body: HumanBody, step_length: float, n: i
                 x_hip = x_com - (com[:, 0] - x_hip)
             # people_load: the whole body's COM (not the hip) on people's path
             com_bob = None if bob is None else bob - (com[:, 1] - y_hip)
-            y_hip = _hip_height(tpl, lowered, support, x_hip, reach, com_bob)
-            if tpl.pivot_knee:  # the pivoting feet's pitch follows the new hip (and depth)
-                feet = pivot_feet(tpl, tau, template_feet, np.column_stack([x_hip, y_hip]), reach_people, depths, cfg)
-                lowered = [ankle - np.column_stack([np.zeros(n), d]) for (ankle, _), d in zip(feet, depths)]
+            y_hip = _hip_height(tpl, lowered, in_stance, x_hip, reach, com_bob)
             ankles = lowered
         feet = [(lowered[f], feet[f][1]) for f in (0, 1)]
     hip = np.column_stack([x_hip, y_hip])
