@@ -43,7 +43,9 @@ def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0)
     1)]; the torso does the same in both footsteps (columns 3, 4: [φ2, φ̇2](step 1) twice).
     ``skip`` k >= 1: the right leg and the torso over the stride of footsteps k + 1 and
     k + 2 (:attr:`BaselineGains.feedforward_from`): the start's transient is past, so the
-    table has no jump where the footsteps meet.
+    table has no jump where the footsteps meet. Row j is always stride phase j / n of the
+    plan clock: for odd k the stride starts with footstep k + 2 (footstep k + 1 is the
+    second half of its stride).
     """
     sim = simulate_plan(plan, body, skip + 2.0 if skip else 1.0, dt)  # footsteps to simulate
     if sim["status"] != 0:
@@ -52,7 +54,8 @@ def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0)
         n = int(round(plan.step_time / dt))
         rows = slice(skip * n, (skip + 2) * n)
         torso = np.column_stack([sim["q"][rows, 2], sim["qd"][rows, 2]])
-        return np.ascontiguousarray(np.hstack([sim["u"][rows, :3], torso]))
+        table = np.hstack([sim["u"][rows, :3], torso])
+        return np.ascontiguousarray(np.roll(table, (skip % 2) * n, axis=0))  # row 0 at stride phase 0
     n = len(sim["u"])
     torso = np.column_stack([sim["q"][:n, 2], sim["qd"][:n, 2]])
     return np.ascontiguousarray(np.vstack([np.hstack([sim["u"][:, :3], torso]), np.hstack([sim["u"][:, 3:], torso])]))

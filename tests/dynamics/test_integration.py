@@ -47,8 +47,9 @@ def test_passive_chain_converges_at_fourth_order(body, rng):
     assert np.all(orders > 3.7), orders
 
 
-def test_standing_settles_to_body_weight(body):
+def test_standing_settles_to_body_weight(paper_body):
     """Held upright by PD on rigid ground: total vertical contact force = weight within 0.1 %."""
+    body = paper_body
     sim = BodySimulator(body)
     sim.reset(body.standing_q(penetration=0.002))
     sim.run(4000, kp=STAND_KP, kd=STAND_KD)  # settle
@@ -84,10 +85,11 @@ def test_contact_impulse_equals_momentum_change(body, law):
                                    rtol=1e-4)
 
 
-def test_hunt_crossley_landing_has_no_force_jump(body):
+def test_hunt_crossley_landing_has_no_force_jump(paper_body):
     """Dropped from 1 cm: on the paper's law the first loaded substep already carries b·v of
     damping force; on the Hunt–Crossley law (b = 0) the force starts from ≈ 0 and rises
     with the penetration. Both settle to body weight."""
+    body = paper_body
     first = {}
     for law, b in (("paper", body), ("hunt_crossley", hunt_crossley_body(body))):
         sim = BodySimulator(b)

@@ -33,7 +33,8 @@ def contact_points(sim):
     return pos
 
 
-def test_standing_person_deflects_the_deck_as_the_static_fem_solution(body):
+def test_standing_person_deflects_the_deck_as_the_static_fem_solution(paper_body):
+    body = paper_body  # held rigid by PD alone, a body stands on the paper's contact (conftest)
     bridge = Bridge.default()
     sim = WalkSimulator(standing_plan(body), body=body, gains=HOLD, bridge=bridge)
     mid = bridge.deck_x0 + 0.5 * bridge.n_deck_elements * bridge.deck_dx
@@ -55,9 +56,10 @@ def test_standing_person_deflects_the_deck_as_the_static_fem_solution(body):
     assert uy_fem < 0  # the deck sags under the person
 
 
-def test_standing_person_lowers_the_first_frequency(body):
+def test_standing_person_lowers_the_first_frequency(paper_body):
     """Added mass: bridge + standing person vibrates below the empty bridge's f1, but not
     below the rigid-added-mass bound f1 / sqrt(1 + m φ1(x)²)."""
+    body = paper_body
     bridge = Bridge.default()
     sim = WalkSimulator(standing_plan(body), body=body, gains=HOLD, bridge=bridge)
     mid = bridge.deck_x0 + 0.5 * bridge.n_deck_elements * bridge.deck_dx
@@ -94,7 +96,7 @@ def test_coupled_passive_system_conserves_energy_like_the_body_alone():
     """No damping anywhere, no torques: the body drops onto its feet on rigid ground and on
     the bridge; the coupled system keeps its energy as well as the body alone does."""
     cfg = HumanConfig.from_yaml()
-    cfg = dataclasses.replace(cfg, contact=dataclasses.replace(cfg.contact, damping=0.0, friction=0.0))
+    cfg = dataclasses.replace(cfg, contact=dataclasses.replace(cfg.contact, damping=0.0, hunt_crossley=0.0, friction=0.0))
     body = HumanBody(cfg)
     raw = load_yaml(default_config_path("bridge", "default.yaml"))
     raw["damping"] = dict(raw["damping"], ratio=0.0)

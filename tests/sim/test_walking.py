@@ -85,23 +85,26 @@ def test_residual_torque_enters_and_is_validated():
 
 def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it():
     """Columns 3, 4 of the feed-forward table are the torso's pitch and rate under inverse
-    dynamics (the same in both footsteps of the stride); the balance law holds the torso at
-    that reference only with ``plan_torso`` (then a torso on its reference gets no stance-hip
-    torque from it, and the swing-hip target moves by it), otherwise upright."""
+    dynamics (``feedforward_from`` 0: the first footstep's in both footsteps of the stride;
+    k: footsteps k + 1 and k + 2 in turn); the balance law holds the torso at that reference
+    only with ``plan_torso`` (then a torso on its reference gets no stance-hip torque from
+    it, and the swing-hip target moves by it), otherwise upright."""
     from dataclasses import replace
 
     from bridgewalk_env.gait.inverse_dynamics import simulate_plan
     from bridgewalk_env.control.law import balance, torso_ref_eval
 
-    sim = WalkSimulator("normal")
-    T = sim.plan.step_time
-    ref = simulate_plan(sim.plan, sim.body, 1.0, sim.dt)
-    for k in (int(0.1 * T / sim.dt), int(0.37 * T / sim.dt), int(0.8 * T / sim.dt)):
-        t = k * sim.dt  # a table row: the torso state at the substep start
-        phi, phid = ref["q"][k, 2], ref["qd"][k, 2]
-        for shift in (0.0, T):  # both footsteps of the stride
-            got = torso_ref_eval(t + shift, sim.uff, T)
-            assert got == pytest.approx((phi, phid), abs=1e-9)
+    for skip in (0, 2):
+        sim = WalkSimulator("normal", gains=replace(WalkSimulator("normal").gains, feedforward_from=skip))
+        T = sim.plan.step_time
+        n = int(round(T / sim.dt))
+        ref = simulate_plan(sim.plan, sim.body, skip + 2.0 if skip else 1.0, sim.dt)
+        for k in (int(0.1 * T / sim.dt), int(0.37 * T / sim.dt), int(0.8 * T / sim.dt)):
+            t = k * sim.dt  # a table row: the torso state at the substep start
+            for half in (0, 1):  # both footsteps of the stride
+                row = skip * n + half * n + k if skip else k
+                got = torso_ref_eval(t + half * T, sim.uff, T)
+                assert got == pytest.approx((ref["q"][row, 2], ref["qd"][row, 2]), abs=1e-9)
     assert np.ptp(sim.uff[:, 3]) > np.radians(1)  # the normal plan's torso rocks a few degrees
     # the balance law: right foot loaded, left in swing
     q, qd = np.zeros(9), np.zeros(9)
@@ -127,10 +130,14 @@ def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it()
 @pytest.mark.parametrize("gait", GAITS)
 def test_a_steady_stride_table_has_no_jump_where_its_footsteps_meet(gait):
     """``feedforward_from`` k: the table is the right leg over the stride of footsteps k + 1
-    and k + 2 of the inverse dynamics; the first-footstep table (0, the shipped gains')
-    carries the start's transient and jumps where its halves meet. For the normal gait the
-    left leg reads the steady table half a stride later and gets its own inverse-dynamics
-    torque (the plan is symmetric between the legs)."""
+    and k + 2 of the inverse dynamics, row 0 at stride phase 0 (odd k: the same stride as
+    k - 1 and k + 1, one footstep on, not half a stride out of phase); the shipped gains'
+    table steps no more where its footsteps meet than between its own 1-ms samples
+    (its 99th percentile: the heel-pad plans' torques are rough), where the first-footstep
+    table (k = 0) of the normal plan jumps by twice that. For the normal gait the left leg
+    reads the table half a stride later and gets nearly its own inverse-dynamics torque (the
+    plan is symmetric between the legs to J)."""
+    from bridgewalk_env.control.baseline import load_baseline_gains
     from bridgewalk_env.control.law import uff_eval
     from bridgewalk_env.gait.inverse_dynamics import simulate_plan
     from bridgewalk_env.gait.library import load_gait
@@ -139,27 +146,36 @@ def test_a_steady_stride_table_has_no_jump_where_its_footsteps_meet(gait):
 
     body, plan, dt = HumanBody.default(), load_gait(gait), 1e-3
     n = int(round(plan.step_time / dt))
+    k = load_baseline_gains(gait).feedforward_from
+    assert k >= 1
 
-    def largest_junction(table):  # the hip/knee/ankle step where the halves and the wrap meet
+    def junction(table):  # the hip/knee/ankle step where the footsteps and the wrap meet
         return max(np.abs(table[n] - table[n - 1])[:3].max(), np.abs(table[0] - table[-1])[:3].max())
 
-    first, steady = feedforward_table(plan, body, dt), feedforward_table(plan, body, dt, 2)
-    assert first.shape == steady.shape == (2 * n, 5)
-    assert largest_junction(first) > 30.0 and largest_junction(steady) < 5.0
+    def roughness(table):
+        return np.percentile(np.abs(np.diff(table[:, :3], axis=0)).max(axis=1), 99)
+
+    table = feedforward_table(plan, body, dt, k)
+    assert table.shape == (2 * n, 5)
+    assert junction(table) <= roughness(table)
     if gait == "normal":
-        ref = simulate_plan(plan, body, 3.0, dt)["u"][2 * n:3 * n, 3:]  # the left leg in footstep 3
+        first = feedforward_table(plan, body, dt)
+        assert junction(first) > 2.0 * roughness(first)
+    rms = lambda a, b: np.sqrt(np.mean((a[:, :3] - b[:, :3]) ** 2))  # noqa: E731
+    odd, even = feedforward_table(plan, body, dt, 3), feedforward_table(plan, body, dt, 2)
+    assert rms(odd, even) < 0.3 * rms(np.roll(odd, n, axis=0), even)  # in phase, not half a stride out
+    if gait == "normal":
+        ref = simulate_plan(plan, body, k + 2.0, dt)["u"][k * n:(k + 1) * n, 3:]  # the left leg in footstep k + 1
         out, got = np.zeros(6), np.empty((n, 3))
         for i in range(n):
-            uff_eval((2 * n + i) * dt, steady, plan.step_time, out)
+            uff_eval((k * n + i) * dt, table, plan.step_time, out)
             got[i] = out[3:]
-        assert np.sqrt(np.mean((got - ref) ** 2, axis=0)).max() < 2.0  # N m (hip RMS 0.9)
-    from bridgewalk_env.control.baseline import load_baseline_gains
-
-    g = load_baseline_gains(gait)
-    assert g.feedforward_from == 0  # the shipped gains keep the table they were tuned with
+        # the heel-pad plan's legs differ under inverse dynamics by ≈ 20 % of the hip's RMS torque
+        # (hip 11 of 61 N m; the paper-foot plan: 0.9 N m)
+        assert (np.sqrt(np.mean((got - ref) ** 2, axis=0)) < 0.3 * np.sqrt(np.mean(ref**2, axis=0))).all()
     for bad in (-1, 7, 1.5):
         with pytest.raises(ValueError, match=r"feedforward_from must be an integer in \[0, 6\]"):
-            replace(g, feedforward_from=bad)
+            replace(load_baseline_gains(gait), feedforward_from=bad)
 
 
 def test_double_support_by_roles_hands_the_torso_to_the_leading_leg():
