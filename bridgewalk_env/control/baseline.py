@@ -96,11 +96,11 @@ class BaselineGains:
     feedforward_from: int = 0
     """Which inverse-dynamics footsteps the feed-forward stride table
     (:func:`bridgewalk_env.sim.simulator.feedforward_table`) is taken from. 0: the first
-    footstep, mirrored for the second (the shipped gains' table): it carries the start's
-    transient, so it jumps where its halves meet — by 36 N m at the hip for the normal plan,
-    386 N m for legs-together — and the phase reset at each landing (near a junction for
-    plans that land at phase ≈ 0) replays the jump. k in 1..6: the right leg over the
-    stride of footsteps k + 1 and k + 2, past the transient (junctions 1.3–2.8 N m for both)."""
+    footstep, mirrored for the second: it carries the start's transient, so it jumps where
+    its halves meet (the shipped normal plan: 53 N m at the hip) and the phase reset at each
+    landing near a junction replays the jump. k in 1..6: the right leg over the stride of
+    footsteps k + 1 and k + 2, past the transient (the shipped gains: normal 3, legs-together
+    2; docs/gait.md "Baseline controller")."""
 
     def __post_init__(self) -> None:
         for name in ("hip", "knee", "ankle"):
