@@ -60,6 +60,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--n-grid", type=int, default=16, help="log grid points (default: 16)")
     p.add_argument("--rel-tol", type=float, default=0.05, help="bisection tolerance on c (default: 0.05)")
     p.add_argument("--threshold", type=float, default=0.9, help="passing success rate (default: 0.9)")
+    p.add_argument("--pacing-resonances", type=int, default=3,
+                   help="also evaluate the bridges with f1 = k f_p, k = 1..N (default: 3; 0: the log grid alone)")
     p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
     p.add_argument("--no-floquet", action="store_true", help="skip the Floquet multipliers")
     p.add_argument("--workers", type=int, default=2,
@@ -83,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         settings = MarginSettings(c_min=args.c_min, c_max=args.c_max, n_grid=args.n_grid, rel_tol=args.rel_tol,
-                                  threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed)
+                                  threshold=args.threshold, n_episodes=args.n_episodes, seed=args.seed,
+                                  pacing_resonances=args.pacing_resonances)
         jobs, env_kwargs, model_path = make_jobs(args)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)

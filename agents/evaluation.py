@@ -26,7 +26,7 @@ import numpy as np
 from gymnasium.utils import seeding
 
 from bridgewalk_env.analysis import serviceability
-from bridgewalk_env.analysis.critical import check_search_range, success_rate_search
+from bridgewalk_env.analysis.critical import check_search_range, search_grid, success_rate_search
 from bridgewalk_env.analysis.hof import margins_at_heel_strikes
 from bridgewalk_env.bridge.compliance import nominal_bridge
 from bridgewalk_env.bridge.response import midspan_velocity_row, step_mean_acceleration
@@ -34,9 +34,10 @@ from bridgewalk_env.envs import vector_kernel as VK
 from bridgewalk_env.envs.batch import WalkerBatch, draw_episode
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
+from bridgewalk_env.gait.library import load_gait
 
 __all__ = ["Controller", "LearnedController", "EpisodeResult", "act", "run_episodes", "success_rate",
-           "summarise_compliance", "MarginSettings", "stability_margin", "NOMINAL_COMPLIANCE"]
+           "summarise_compliance", "MarginSettings", "resonance_compliances", "stability_margin", "NOMINAL_COMPLIANCE"]
 
 #: the nominal bridge (f1 = 10.09 Hz): always evaluated
 NOMINAL_COMPLIANCE = 1.0
@@ -266,6 +267,10 @@ class MarginSettings:
     [c_min, c_max] refined by log bisection to ``rel_tol``; a compliance passes when at
     least ``threshold`` of ``n_episodes`` seeded, perturbed episodes complete the crossing
     (definition and non-monotonic cases: :mod:`bridgewalk_env.analysis.critical`).
+    ``pacing_resonances`` N adds to the grid the bridges whose first frequency is k f_p,
+    k = 1..N, f_p = 1 / step_time of the env's gait (the plan's footstep rate): resonance is a
+    notch narrower than the grid's steps (the heel-pad baseline completes 100 % at c = 25.1
+    and 39.8, 0 % at f1 = f_p, c = 31.6); 0 = the log grid alone.
     ``rigid_compliance`` stands for rigid ground: a deck 100x stiffer than the nominal
     one (f1 ≈ 101 Hz, ~1 µm under the walker).
     """
@@ -280,9 +285,12 @@ class MarginSettings:
     rigid_compliance: float = 0.01
     max_episode_steps: int = MAX_EPISODE_STEPS
     with_mos: bool = True
+    pacing_resonances: int = 3
 
     def __post_init__(self) -> None:
         check_search_range(self.c_min, self.c_max, self.n_grid, self.rel_tol)
+        if int(self.pacing_resonances) != self.pacing_resonances or not 0 <= self.pacing_resonances <= 10:
+            raise ValueError(f"pacing_resonances must be an integer in [0, 10], got {self.pacing_resonances!r}")
         if not 0.0 < self.threshold <= 1.0:
             raise ValueError(f"threshold must lie in (0, 1], got {self.threshold}")
         if int(self.n_episodes) != self.n_episodes or self.n_episodes < 1:
@@ -291,6 +299,14 @@ class MarginSettings:
             raise ValueError(f"max_episode_steps must be a positive integer, got {self.max_episode_steps!r}")
         if not 0.0 < self.rigid_compliance < self.c_min:
             raise ValueError(f"rigid_compliance must lie in (0, c_min = {self.c_min}), got {self.rigid_compliance}")
+
+
+def resonance_compliances(gait: str, n: int) -> list[float]:
+    """Compliances of the bridges whose first frequency is k f_p, k = 1..n, f_p = 1 / step_time
+    of ``gait``'s plan (f1 ∝ 1/√c: c = (f1,nominal / (k f_p))²)."""
+    f_p = 1.0 / load_gait(gait).step_time
+    f1 = nominal_bridge().first_frequency
+    return [float((f1 / (k * f_p)) ** 2) for k in range(1, int(n) + 1)]
 
 
 def stability_margin(controller: Controller, settings: MarginSettings | None = None,
@@ -312,7 +328,8 @@ def stability_margin(controller: Controller, settings: MarginSettings | None = N
     """
     s = settings or MarginSettings()
     kw = dict(env_kwargs=env_kwargs, max_episode_steps=s.max_episode_steps, with_mos=s.with_mos, seed=s.seed)
-    grid = [float(c) for c in np.geomspace(s.c_min, s.c_max, int(s.n_grid))]
+    resonances = resonance_compliances(load_env_config(None, **(env_kwargs or {})).gait, s.pacing_resonances)
+    grid = search_grid(s.c_min, s.c_max, s.n_grid, resonances)
     cache: dict[float, list[EpisodeResult]] = {}
     extra = [s.rigid_compliance] + ([NOMINAL_COMPLIANCE] if NOMINAL_COMPLIANCE not in grid else [])
     for r in run_episodes(controller, [*extra, *grid], s.n_episodes, **kw):
@@ -324,7 +341,7 @@ def stability_margin(controller: Controller, settings: MarginSettings | None = N
             cache[c] = run_episodes(controller, [c], s.n_episodes, **kw)
         return success_rate(cache[c])
 
-    search = success_rate_search(rate, s.c_min, s.c_max, s.n_grid, s.rel_tol, s.threshold)
+    search = success_rate_search(rate, s.c_min, s.c_max, s.n_grid, s.rel_tol, s.threshold, extra_points=resonances)
     crit = search.critical_compliance
     f1 = nominal_bridge().with_compliance(crit).first_frequency if crit else None
     per_c = [summarise_compliance(cache[c]) for c in sorted(cache) if c != s.rigid_compliance]

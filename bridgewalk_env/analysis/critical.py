@@ -25,7 +25,7 @@ import numpy as np
 from ..bridge.compliance import COMPLIANCE_RANGE
 from ..config import ConfigError, check_range
 
-__all__ = ["CriticalSearch", "SuccessRateSearch", "check_search_range", "find_critical_compliance",
+__all__ = ["CriticalSearch", "SuccessRateSearch", "check_search_range", "search_grid", "find_critical_compliance",
            "success_rate_search", "critical_from_rates", "critical_rate_interval"]
 
 @dataclass
@@ -90,10 +90,19 @@ def check_search_range(c_min, c_max, n_grid, rel_tol) -> tuple[float, float]:
     return c_min, c_max
 
 
+def search_grid(c_min: float, c_max: float, n_grid: int, extra_points=()) -> list[float]:
+    """The ascending grid of a search: ``n_grid`` log-spaced points in [c_min, c_max] and the
+    ``extra_points`` inside that range (e.g. the pacing resonances f1 = k f_p, narrow notches a
+    log grid can step over)."""
+    grid = {float(c) for c in np.geomspace(c_min, c_max, int(n_grid))}
+    grid.update(float(c) for c in extra_points if c_min < c < c_max)
+    return sorted(grid)
+
+
 def _grid_bisection(passes: Callable[[float, str], bool], c_min: float, c_max: float, n_grid: int,
-                    rel_tol: float, max_bisections: int, check_all_grid: bool) -> dict[str, Any]:
+                    rel_tol: float, max_bisections: int, check_all_grid: bool, extra_points=()) -> dict[str, Any]:
     """The search of :func:`find_critical_compliance` on a predicate ``passes(c, stage)``."""
-    grid = [float(c) for c in np.geomspace(c_min, c_max, int(n_grid))]
+    grid = search_grid(c_min, c_max, n_grid, extra_points)
     grid_ok: list[bool | None] = [None] * len(grid)
     first_fail = None
     for i, c in enumerate(grid):
@@ -158,7 +167,7 @@ def find_critical_compliance(crosses: Callable[[float], bool], c_min: float, c_m
 
 def success_rate_search(success_rate: Callable[[float], float], c_min: float, c_max: float, n_grid: int,
                         rel_tol: float, threshold: float = 0.9, max_bisections: int = 20,
-                        check_all_grid: bool = True) -> SuccessRateSearch:
+                        check_all_grid: bool = True, extra_points=()) -> SuccessRateSearch:
     """Critical compliance by success rate: c passes when ``success_rate(c) >= threshold``.
 
     The same grid + log bisection as :func:`find_critical_compliance` (and the same
@@ -181,6 +190,8 @@ def success_rate_search(success_rate: Callable[[float], float], c_min: float, c_
     max_bisections : int
     check_all_grid : bool
         Evaluate the whole grid (reports islands above the first failure).
+    extra_points : sequence of float
+        Compliances added to the grid (those inside (c_min, c_max); :func:`search_grid`).
 
     Returns
     -------
@@ -208,7 +219,7 @@ def success_rate_search(success_rate: Callable[[float], float], c_min: float, c_
         rate_at[c] = r
         return ok
 
-    out = _grid_bisection(ev, c_min, c_max, n_grid, rel_tol, max_bisections, check_all_grid)
+    out = _grid_bisection(ev, c_min, c_max, n_grid, rel_tol, max_bisections, check_all_grid, extra_points)
     grid, ok = out["grid"], out["grid_crossed"]
     first_fail = next((i for i, o in enumerate(ok) if o is False), None)
     above = [] if first_fail is None else [c for c, o in zip(grid[first_fail + 1:], ok[first_fail + 1:]) if o]

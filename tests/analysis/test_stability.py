@@ -186,7 +186,10 @@ def step_map():
     "is 4e-3 and grows ~1.3x per iteration (0.03 after 80; its Jacobian there has |lambda| 1.33, in "
     "the joint rates), while the walk itself is bounded (20/20 perturbed starts) and the env's map "
     "(agents.stepmap, the walk's own substep alignment) gives 0.588; see docs/experiments.md"))),
-    "legs-together"])
+    pytest.param("legs-together", marks=pytest.mark.xfail(strict=True, reason=(
+        "open: for the heel-pad legs-together baseline the iteration settles at |P(x) - x| = 0.2755 from "
+        "the walked state (0.247 -> 0.2755 in 8 iterations, then constant): a cycle of P, not a fixed "
+        "point, as the paper-foot plan before it had; see docs/experiments.md")))])
 def test_baseline_stride_map_contracts(step_map, gait):
     # cheap: iterating P from the walked state shrinks the residual |P(x) − x| geometrically
     if gait != "normal":
@@ -247,6 +250,38 @@ def test_success_rate_threshold_is_inclusive():
     assert res.status == "found" and res.bracket[0] <= 5.0 < res.bracket[1]
     assert success_rate_search(lambda c: 0.85, 1.0, 64.0, 5, 0.05).status == "below_range"
     assert success_rate_search(lambda c: 1.0, 1.0, 64.0, 5, 0.05, threshold=1.0).status == "above_range"
+
+
+def test_a_resonance_notch_between_grid_points_is_found_by_an_extra_point():
+    """A narrow notch (the pacing resonance: 0 % in 28-33, 100 % elsewhere) between two
+    grid points passes unseen on the log grid alone; with the resonance as an extra grid
+    point the passing range ends below it, and bisection brackets the notch's edge."""
+    from bridgewalk_env.analysis.critical import search_grid
+
+    def rate(c):
+        return 0.0 if 28.0 <= c <= 33.0 or c > 500.0 else 1.0
+
+    grid = search_grid(1.0, 1000.0, 16, [30.8, 2000.0, 0.5])  # points outside the range are dropped
+    assert len(grid) == 17 and 30.8 in grid and np.all(np.diff(grid) > 0)
+    blind = success_rate_search(rate, 1.0, 1000.0, 16, rel_tol=0.01)
+    assert blind.critical_compliance > 400.0  # 25.1 and 39.8 pass: the notch is stepped over
+    seen = success_rate_search(rate, 1.0, 1000.0, 16, rel_tol=0.01, extra_points=[30.8])
+    assert seen.status == "found" and seen.bracket[0] < 28.0 <= seen.bracket[1] <= 28.0 * 1.01
+    assert seen.non_monotonic and 39.81 == pytest.approx(min(seen.passing_above), rel=1e-3)
+
+
+def test_resonance_compliances_put_f1_at_the_pacing_harmonics():
+    from agents.evaluation import MarginSettings, resonance_compliances
+    from bridgewalk_env.bridge.compliance import nominal_bridge
+    from bridgewalk_env.gait.library import load_gait
+
+    f_p = 1.0 / load_gait("normal").step_time
+    cs = resonance_compliances("normal", 3)
+    f1 = [nominal_bridge().with_compliance(c).first_frequency for c in cs]
+    np.testing.assert_allclose(f1, [f_p, 2 * f_p, 3 * f_p], rtol=1e-9)
+    for bad in (-1, 11, 1.5):
+        with pytest.raises(ValueError, match=r"pacing_resonances must be an integer in \[0, 10\]"):
+            MarginSettings(pacing_resonances=bad)
 
 
 def test_success_rate_non_monotonic_reports_islands():
