@@ -30,7 +30,8 @@ residual_fraction: [0.3, 0.3, 0.3, 0.3, 0.3, 0.3]   # -
 # (the largest c up to which it completes >= 90 % of 20 seeded perturbed crossings; its value
 # is in pretrained/report.json, written by `python evaluate.py`), so a good part of the range
 # is one the baseline cannot walk reliably. The range passes the pacing resonances
-# f1 = i f_p on the way. Revisit when the baseline changes.
+# f1 = i f_p on the way (the heel-pad baseline's margin ends at the first of them;
+# docs/env.md "Compliance range", re-derived 2026-12-17). Revisit when the baseline changes.
 randomization:
   parameter: compliance   # compliance | first_frequency
   distribution: log_uniform  # log_uniform | uniform
