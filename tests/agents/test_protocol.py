@@ -23,17 +23,23 @@ def _entry(crit, status="found", seed=0):
             "critical_compliance_episodes95": [crit, crit], "episodes_method": "m", "success_curve": []}
 
 
+#: the keys of agents.evaluation.stability_margin's entry (and the Floquet one evaluate.py adds)
+MARGIN_KEYS = ("critical_compliance", "critical_first_frequency", "critical_compliance_lower_bound", "search",
+               "rigid", "nominal", "per_compliance", "floquet")
+
+
 def test_protocol_keys_are_added_beside_the_old_ones(report):
-    res = copy.deepcopy(report["controllers"]["learned"])
+    res = {k: copy.deepcopy(v) for k, v in report["controllers"]["learned"].items() if k in MARGIN_KEYS}
     before = copy.deepcopy(res)
     add_protocol_keys(res, 7, 0.9, "x.zip")
     assert {k: res[k] for k in before} == before  # nothing old changed
     assert res["seeds"][0]["seed"] == 7 and res["seeds"][0]["critical_compliance"] == res["critical_compliance"]
     assert res["critical_f1"] == pytest.approx(res["critical_first_frequency"])
-    lo, hi = res["critical_compliance_ci95"]
-    assert lo <= res["critical_compliance"] <= hi
+    lo, hi = res["critical_compliance_ci95"]  # lo None: some replicates fail the stiffest deck ("< c_min")
+    assert (lo is None or lo <= res["critical_compliance"]) and res["critical_compliance"] <= hi
     f_lo, f_hi = res["critical_f1_ci95"]
-    assert f_lo == pytest.approx(first_frequency(hi)) and f_hi == pytest.approx(first_frequency(lo))
+    assert f_lo == pytest.approx(first_frequency(hi))
+    assert f_hi is None if lo is None else f_hi == pytest.approx(first_frequency(lo))
     # the success curve is the search's evaluations in its range, with the episode counts
     curve = res["seeds"][0]["success_curve"]
     assert [p["compliance"] for p in curve] == sorted(e["c"] for e in res["search"]["evaluations"])
