@@ -20,19 +20,24 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  kp: {hip: 1329.5174, knee: 1169.6506, ankle: 495.4586}   # N m/rad
-  kd: {hip: 19.3608, knee: 105.1682, ankle: 17.3403}       # N m s/rad
+  # walker-load branch: softknee10: tune_bounded LOAD_SKIP=coverage from softknee6 with feedforward_from 3 (the table in phase, no wrap jump)
+  feedforward_from: 3
+  kp: {hip: 659.4831, knee: 479.3221, ankle: 779.9929}   # N m/rad
+  kd: {hip: 29.2163, knee: 5.8069, ankle: 45.3399}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1028.1709         # N m/rad: torso pitch held upright through the loaded hips
-    torso_kd: 92.5517          # N m s/rad
-    swing_velocity_gain: 0.2947 # rad per m/s: swing-hip target + c_v (v_COM - v_plan) (SIMBICON)
+    torso_kp: 1206.6279         # N m/rad
+    torso_kd: 29.1080          # N m s/rad
+    swing_velocity_gain: 0.3860 # rad per m/s
+    double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
-  kp: {hip: 224.0579, knee: 427.9096, ankle: 464.8026}    # N m/rad
-  kd: {hip: 47.3316, knee: 36.4871, ankle: 43.7397}        # N m s/rad
+  # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains
+  feedforward_from: 2
+  kp: {hip: 951.7502, knee: 3422.1900, ankle: 1180.0770}   # N m/rad
+  kd: {hip: 31.4515, knee: 9.5685, ankle: 12.3320}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1105.5173         # N m/rad
-    torso_kd: 73.6788           # N m s/rad
-    swing_velocity_gain: 0.0648 # rad per m/s
+    torso_kp: 1136.2502         # N m/rad
+    torso_kd: 36.6443          # N m s/rad
+    swing_velocity_gain: 0.0016 # rad per m/s
     plan_torso: true            # hold the torso at the plan's pitch (inverse dynamics), not upright
