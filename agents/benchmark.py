@@ -138,10 +138,11 @@ compliance of the range (c_min = 1), so that end of the interval is below the ra
 controller whose success rate sits just above the 90 % threshold on the stiff bridges
 (19 of 20 episodes) has such a wide interval: 20 episodes cannot tell 95 % from 90 %.
 
-**Status.** The rows without results, and the ≥ 5 PPO seeds, are still to be run on the
-heel-pad walker (the margins depend on the baseline, shipped 2026-12-17): `train.py --seeds
-0 1 2 3 4` for each algorithm at its default budget, `evaluate.py --runs …`, and
-`python -m agents.benchmark`.
+**Status.** On the heel-pad walker (shipped 2026-12-17; the margins depend on the baseline)
+five PPO seeds are trained and evaluated on the `ppo-seeds` branch (`runs/ppo_s0` …
+`runs/ppo_s4`, `results/ppo_seeds/report.json`) but not shipped; SAC and TD3 are still to
+run: `train.py --seeds 0 1 2 3 4` for each algorithm at its default budget, `evaluate.py
+--runs …`, and `python -m agents.benchmark`.
 Until then the PPO row is the one shipped policy (`pretrained/`, one seed: its interval is
 over episodes, not seeds).
 
