@@ -203,7 +203,19 @@ def run_job(job: Job, settings, env_kwargs: Mapping[str, Any], with_floquet: boo
     controller = _controller(job)
     result = stability_margin(controller, settings, env_kwargs=dict(env_kwargs))
     result["floquet"] = floquet(controller, env_kwargs) if with_floquet else None
-    return add_protocol_keys(result, job.seed, settings.threshold, job.source)
+    return add_protocol_keys(result, job.seed, settings.threshold, shown_source(job))
+
+
+def shown_source(job: Job) -> str | None:
+    """The job's source as a report shows it: a model file inside the working directory
+    relative to it (so that a report does not carry one machine's absolute paths), anything
+    else as given."""
+    from pathlib import Path
+
+    if job.kind != "model" or job.source is None:
+        return job.source
+    path, here = Path(job.source).resolve(), Path.cwd().resolve()
+    return str(path.relative_to(here)) if path.is_relative_to(here) else job.source
 
 
 def _run_job_star(args: tuple) -> dict[str, Any]:

@@ -55,7 +55,7 @@ def controller_entries(jobs, results, c_range) -> dict[str, dict[str, Any]]:
     jobs (the seeds of one algorithm) becomes the aggregate (:func:`agents.protocol.aggregate`)
     with the seeds' results under ``runs``.
     """
-    from .protocol import aggregate
+    from .protocol import aggregate, shown_source
 
     grouped: dict[str, list[tuple[Any, dict[str, Any]]]] = {}
     for job, res in zip(jobs, results):
@@ -65,7 +65,7 @@ def controller_entries(jobs, results, c_range) -> dict[str, dict[str, Any]]:
         if len(items) == 1:
             out[name] = items[0][1]
             continue
-        runs = [{"seed": job.seed, "source": job.source, **res} for job, res in items]
+        runs = [{"seed": job.seed, "source": shown_source(job), **res} for job, res in items]
         entries = [res["seeds"][0] for _, res in items]
         out[name] = {**aggregate(entries, c_range), "algo": name, "runs": runs}
     return out

@@ -77,3 +77,14 @@ def test_a_seed_entry_of_the_baseline(report):
     lo, hi = e["critical_compliance_episodes95"]
     assert hi >= e["critical_compliance"] and (lo is None or lo <= e["critical_compliance"])
     assert np.all(np.diff([p["compliance"] for p in e["success_curve"]]) > 0)
+
+
+def test_a_report_shows_model_paths_relative_to_the_working_directory(tmp_path, monkeypatch):
+    from agents.protocol import Job, shown_source
+
+    monkeypatch.chdir(tmp_path)
+    inside = tmp_path / "runs" / "ppo_s0" / "best_model.zip"
+    assert shown_source(Job("ppo", "model", str(inside))) == str(Path("runs") / "ppo_s0" / "best_model.zip")
+    assert shown_source(Job("learned", "model", "/elsewhere/m.zip")) == "/elsewhere/m.zip"
+    assert shown_source(Job("policy", "policy", "pkg.mod:fn")) == "pkg.mod:fn"
+    assert shown_source(Job("baseline", "baseline")) is None
