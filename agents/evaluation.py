@@ -303,10 +303,9 @@ class MarginSettings:
 
 def resonance_compliances(gait: str, n: int) -> list[float]:
     """Compliances of the bridges whose first frequency is k f_p, k = 1..n, f_p = 1 / step_time
-    of ``gait``'s plan (f1 ∝ 1/√c: c = (f1,nominal / (k f_p))²)."""
+    of ``gait``'s plan (:meth:`~bridgewalk_env.bridge.Bridge.with_first_frequency`)."""
     f_p = 1.0 / load_gait(gait).step_time
-    f1 = nominal_bridge().first_frequency
-    return [float((f1 / (k * f_p)) ** 2) for k in range(1, int(n) + 1)]
+    return [nominal_bridge().with_first_frequency(k * f_p).compliance for k in range(1, int(n) + 1)]
 
 
 def stability_margin(controller: Controller, settings: MarginSettings | None = None,

@@ -31,6 +31,7 @@ the IQM for several seeds, the search's value for one), ``critical_compliance_ci
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
@@ -210,8 +211,6 @@ def shown_source(job: Job) -> str | None:
     """The job's source as a report shows it: a model file inside the working directory
     relative to it (so that a report does not carry one machine's absolute paths), anything
     else as given."""
-    from pathlib import Path
-
     if job.kind != "model" or job.source is None:
         return job.source
     path, here = Path(job.source).resolve(), Path.cwd().resolve()

@@ -66,7 +66,6 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
     at most the cost's penetration allowance, 1.25 x one point's deflection under body
     weight) and never above it by more than the spline-fit error."""
     from bridgewalk_env.gait.inverse_dynamics import penetration_allowance
-
     from bridgewalk_env.gait.template import load_template, template_angles
 
     tpl, st = load_template(plan.name)

@@ -86,23 +86,24 @@ def test_residual_torque_enters_and_is_validated():
 def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it():
     """Columns 3, 4 of the feed-forward table are the torso's pitch and rate under inverse
     dynamics (``feedforward_from`` 0: the first footstep's in both footsteps of the stride;
-    k: footsteps k + 1 and k + 2 in turn); the balance law holds the torso at that reference
+    k: footsteps k + 1 and k + 2, in phase with the plan clock also for odd k); the balance law holds the torso at that reference
     only with ``plan_torso`` (then a torso on its reference gets no stance-hip torque from
     it, and the swing-hip target moves by it), otherwise upright."""
     from dataclasses import replace
 
+    from bridgewalk_env.control.baseline import load_baseline_gains
     from bridgewalk_env.gait.inverse_dynamics import simulate_plan
     from bridgewalk_env.control.law import balance, torso_ref_eval
 
-    for skip in (0, 2):
-        sim = WalkSimulator("normal", gains=replace(WalkSimulator("normal").gains, feedforward_from=skip))
+    for skip in (0, 2, 3):
+        sim = WalkSimulator("normal", gains=replace(load_baseline_gains("normal"), feedforward_from=skip))
         T = sim.plan.step_time
         n = int(round(T / sim.dt))
         ref = simulate_plan(sim.plan, sim.body, skip + 2.0 if skip else 1.0, sim.dt)
         for k in (int(0.1 * T / sim.dt), int(0.37 * T / sim.dt), int(0.8 * T / sim.dt)):
             t = k * sim.dt  # a table row: the torso state at the substep start
-            for half in (0, 1):  # both footsteps of the stride
-                row = skip * n + half * n + k if skip else k
+            for half in (0, 1):  # both footsteps of the stride; odd skip: its stride starts at footstep skip + 2
+                row = skip * n + (k + (half - skip % 2) * n) % (2 * n) if skip else k
                 got = torso_ref_eval(t + half * T, sim.uff, T)
                 assert got == pytest.approx((ref["q"][row, 2], ref["qd"][row, 2]), abs=1e-9)
     assert np.ptp(sim.uff[:, 3]) > np.radians(1)  # the normal plan's torso rocks a few degrees
