@@ -3,11 +3,11 @@
 
 Examples
 --------
-python evaluate.py                                     # the shipped pretrained PPO policy
+python evaluate.py                                     # the shipped PPO policies: every seed in pretrained/
 python evaluate.py --runs runs/ppo_s*                  # the protocol: every seed of train.py --seeds
 python evaluate.py --policy my_policies:zero           # any callable obs (39,) -> action (6,)
 python evaluate.py --model runs/ppo_1/best_model.zip --out results/ppo_1
-python evaluate.py --model runs/ppo_1/model.zip --n-episodes 10 --n-grid 8   # quicker
+python evaluate.py --model runs/ppo_1/model.zip --n-episodes 10 --n-grid 6   # quicker
 python evaluate.py --runs runs/ppo_s* --ray            # one Ray task per controller (pip install ".[ray]")
 python evaluate.py --runs runs/ppo_s* --ray auto       # on the cluster started by `ray start --head`
 
@@ -19,10 +19,11 @@ steps, Hof's margin of stability, peak deck acceleration and comfort class; rigi
 across training seeds (--runs, one algorithm with several seeds) the IQM with a
 stratified-bootstrap interval, for one policy (and the baseline) a bootstrap of its
 episodes (agents/protocol.py). Writes OUT/report.json, OUT/report.csv and OUT/report.png.
-Without --model/--runs/--policy (the shipped policy) OUT defaults to pretrained/, beside the
-policy files: pretrained/report.json is the one source of the headline numbers the docs
-state (tests/test_headline_numbers.py checks them). There an existing report is refused
-unless --overwrite (the policy files are never touched); any other existing non-empty OUT is
+Without --model/--runs/--policy the shipped policies are evaluated (the run directories
+pretrained/ppo_s<seed>, as --runs) and OUT defaults to pretrained/, beside them:
+pretrained/report.json is the one source of the headline numbers the docs state
+(tests/test_headline_numbers.py checks them). There an existing report is refused unless
+--overwrite (the policy files are never touched); any other existing non-empty OUT is
 refused unless --overwrite. Every input is checked before the first episode runs.
 """
 
@@ -32,38 +33,52 @@ import argparse
 import sys
 from pathlib import Path
 
+from agents.loading import PRETRAINED_DIR as PRETRAINED  # noqa: E402 (the shipped run directories ppo_s<seed>)
+
 ROOT = Path(__file__).resolve().parent
-PRETRAINED = ROOT / "pretrained" / "ppo_bridgewalk.zip"
 DEFAULT_OUT = "results/evaluation"  # with --model, --runs, --policy or --baseline-only
 REPORT_FILES = ("report.json", "report.csv", "report.png")
+FLOQUET_CHOICES = ("baseline", "all", "none")
 
 
 def parser() -> argparse.ArgumentParser:
+    from agents.evaluation import MarginSettings
     from bridgewalk_env.distributed import add_ray_option
+
+    d = MarginSettings()  # the defaults of the protocol: one source
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
-    p.add_argument("--model", help=f"SB3 model zip (default: the shipped {PRETRAINED.relative_to(ROOT)})")
+    p.add_argument("--model", help="an SB3 model zip, evaluated as 'learned' (default: the shipped policies, "
+                                   "every seed's run directory pretrained/ppo_s*, as --runs)")
     p.add_argument("--runs", nargs="+", metavar="RUN_DIR",
                    help="run directories of train.py (e.g. runs/ppo_s*): each seed's best model; aggregated per "
                         "algorithm across seeds")
     p.add_argument("--policy", action="append", metavar="MODULE:FUNCTION",
                    help="any callable obs -> action (6,) in [-1, 1]; MODULE importable or a .py path (repeatable)")
     p.add_argument("--vecnormalize", help="its VecNormalize statistics (default: the file saved beside it)")
-    p.add_argument("--out", help=f"output folder (default: {PRETRAINED.parent.relative_to(ROOT)}/ for the shipped "
-                                 f"policy, else {DEFAULT_OUT})")
+    p.add_argument("--out", help=f"output folder (default: {PRETRAINED.relative_to(ROOT)}/ for the shipped "
+                                 f"policies, else {DEFAULT_OUT})")
     p.add_argument("--overwrite", action="store_true", help="replace the results in a non-empty --out")
-    p.add_argument("--n-episodes", type=int, default=20, help="episodes per compliance (default: 20)")
-    p.add_argument("--seed", type=int, default=10_000, help="first episode seed (default: 10000, held out)")
-    p.add_argument("--c-min", type=float, default=1.0, help="smallest compliance of the grid (default: 1)")
-    p.add_argument("--c-max", type=float, default=1000.0, help="largest compliance of the grid (default: 1000)")
-    p.add_argument("--n-grid", type=int, default=16, help="log grid points (default: 16)")
-    p.add_argument("--rel-tol", type=float, default=0.05, help="bisection tolerance on c (default: 0.05)")
-    p.add_argument("--threshold", type=float, default=0.9, help="passing success rate (default: 0.9)")
-    p.add_argument("--pacing-resonances", type=int, default=3,
-                   help="also evaluate the bridges with f1 = k f_p, k = 1..N (default: 3; 0: the log grid alone)")
+    p.add_argument("--n-episodes", type=int, default=d.n_episodes,
+                   help=f"episodes per compliance (default: {d.n_episodes})")
+    p.add_argument("--seed", type=int, default=d.seed, help=f"first episode seed (default: {d.seed}, held out)")
+    p.add_argument("--c-min", type=float, default=d.c_min, help=f"smallest compliance of the grid (default: {d.c_min:g})")
+    p.add_argument("--c-max", type=float, default=d.c_max, help=f"largest compliance of the grid (default: {d.c_max:g})")
+    p.add_argument("--n-grid", type=int, default=d.n_grid,
+                   help=f"log grid points (default: {d.n_grid}: a factor 2 between points on [1, 1000])")
+    p.add_argument("--rel-tol", type=float, default=d.rel_tol, help=f"bisection tolerance on c (default: {d.rel_tol:g})")
+    p.add_argument("--threshold", type=float, default=d.threshold,
+                   help=f"passing success rate (default: {d.threshold:g})")
+    p.add_argument("--pacing-resonances", type=int, default=d.pacing_resonances,
+                   help=f"also evaluate the bridges with f1 = k f_p, k = 1..N (default: {d.pacing_resonances}; "
+                        "0: the log grid alone)")
     p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
-    p.add_argument("--no-floquet", action="store_true", help="skip the Floquet multipliers")
+    p.add_argument("--floquet", choices=FLOQUET_CHOICES, default="baseline",
+                   help="whose Floquet multiplier (rigid ground, agents.stepmap) to compute: the baseline's (default), "
+                        "every controller's (~10 s each; a learned policy's is not resolved at float32 observations, "
+                        "docs/experiments.md) or none")
+    p.add_argument("--no-floquet", action="store_const", dest="floquet", const="none", help="= --floquet none")
     p.add_argument("--workers", type=int, default=2,
                    help="processes, one controller (or seed) each (default: 2; 1: all in this process)")
     p.add_argument("--threads", type=int, default=1, help="torch threads per process (default: 1)")
@@ -123,7 +138,7 @@ def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path:
     print(f"evaluating {len(jobs)} controller(s) in {where}; the first run compiles the physics kernels (~30 s)",
           flush=True)
     # a ValueError here (a --policy that answers badly mid-run) is reported by main
-    results = run_jobs(jobs, settings, env_kwargs, with_floquet=not args.no_floquet, workers=args.workers,
+    results = run_jobs(jobs, settings, env_kwargs, with_floquet=args.floquet != "none", workers=args.workers,
                        threads=args.threads, done=done, ray=args.ray)
     controllers = controller_entries(jobs, results, (settings.c_min, settings.c_max))
     report = write_report(out, controllers, {**asdict(settings), "env_kwargs": env_kwargs},
@@ -154,38 +169,45 @@ def check_counts(args: argparse.Namespace) -> None:
 def make_jobs(args: argparse.Namespace):
     """The controllers to evaluate, every source checked (nothing is run): (jobs, env_kwargs, model path).
 
-    The baseline always; then the shipped policy (no --model/--runs/--policy), --model as
-    ``learned``, each --runs directory under its algorithm's name, each --policy as ``policy``
-    (``policy_2``, ... for more). All of them run on one env: that of the runs or the model.
+    The baseline always; then the shipped policies (no --model/--runs/--policy: every run
+    directory pretrained/ppo_s<seed>, as --runs), --model as ``learned``, each --runs
+    directory under its algorithm's name, each --policy as ``policy`` (``policy_2``, ... for
+    more). All of them run on one env: that of the runs or the model.
     """
-    from agents.loading import check_runs, import_policy, model_algo, training_env_kwargs
+    from agents.loading import check_runs, import_policy, model_algo, pretrained_runs, training_env_kwargs
     from agents.protocol import Job
     from bridgewalk_env.envs.config import load_env_config
     from bridgewalk_env.envs.vector_kernel import OBS_BASE, OBS_PRIVILEGED
 
-    runs = check_runs(args.runs) if args.runs else []
+    run_dirs = args.runs or (pretrained_runs() if shipped(args) else [])
+    if shipped(args) and not run_dirs:
+        raise ValueError(f"no shipped policies: {str(PRETRAINED)!r} holds no run directory ppo_s<seed>")
+    runs = check_runs(run_dirs) if run_dirs else []
     env_kwargs: dict = runs[0].env_kwargs if runs else {}
     model_path = None
-    if not (args.baseline_only or args.runs or args.policy) or args.model:
-        model_path = Path(args.model) if args.model else PRETRAINED
+    if args.model:
+        model_path = Path(args.model)
         model_algo(model_path)  # an SB3 zip, or a clear error
         kw = training_env_kwargs(model_path)
         if runs and kw != env_kwargs:
             raise ValueError(f"--model {model_path} was trained on env_kwargs {kw}, the --runs on {env_kwargs}")
         env_kwargs = kw
     privileged = bool(load_env_config(None, **env_kwargs).privileged)
+    learned_floquet = args.floquet == "all"
     jobs = [Job("baseline", "baseline", privileged=privileged)]
     if model_path is not None:
         from agents.loading import load_controller
 
         load_controller(model_path, args.vecnormalize, privileged=privileged)  # the statistics, the shapes
-        jobs.append(Job("learned", "model", str(model_path), args.vecnormalize, privileged=privileged))
+        jobs.append(Job("learned", "model", str(model_path), args.vecnormalize, privileged=privileged,
+                        floquet=learned_floquet))
     for run in runs:
         load_controller_checked(run, privileged)
-        jobs.append(Job(run.algo, "model", str(run.model), None, run.seed, privileged))
+        jobs.append(Job(run.algo, "model", str(run.model), None, run.seed, privileged, learned_floquet))
     for k, spec in enumerate(args.policy or []):
         import_policy(spec, OBS_PRIVILEGED if privileged else OBS_BASE)
-        jobs.append(Job("policy" if k == 0 else f"policy_{k + 1}", "policy", spec, privileged=privileged))
+        jobs.append(Job("policy" if k == 0 else f"policy_{k + 1}", "policy", spec, privileged=privileged,
+                        floquet=learned_floquet))
     return jobs, env_kwargs, model_path
 
 
@@ -199,17 +221,21 @@ def load_controller_checked(run, privileged: bool) -> None:
         raise ValueError(f"--runs {str(run.path)!r}: {exc}") from None
 
 
+def shipped(args: argparse.Namespace) -> bool:
+    """No --model, --runs, --policy or --baseline-only: the shipped policies are evaluated."""
+    return not (args.model or args.baseline_only or args.runs or args.policy)
+
+
 def output_dir(args: argparse.Namespace, prepare_output_dir) -> Path:
-    """The report folder: pretrained/ for the shipped policy, else --out or results/evaluation.
+    """The report folder: pretrained/ for the shipped policies, else --out or results/evaluation.
 
     pretrained/ holds the policy files, so there only an existing report is refused (unless
     --overwrite) and nothing but the report files is ever written or replaced.
     """
     if args.out is None:
-        args.out = str(PRETRAINED.parent) if not (args.model or args.baseline_only or args.runs or args.policy) \
-            else DEFAULT_OUT
+        args.out = str(PRETRAINED) if shipped(args) else DEFAULT_OUT
     out = Path(args.out)
-    if out.resolve() == PRETRAINED.parent:
+    if out.resolve() == PRETRAINED:
         existing = [f for f in REPORT_FILES if (out / f).exists()]
         if existing and not args.overwrite:
             raise ValueError(f"{str(out)!r} already holds a report ({', '.join(existing)}); "

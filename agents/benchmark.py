@@ -25,7 +25,7 @@ __all__ = ["ROOT", "DOC", "REPORTS", "ROWS", "controller_rows", "render", "main"
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "benchmark.md"
 #: the report files the page is generated from, in order of precedence (paths from ROOT)
-REPORTS = ("pretrained/report.json",)
+REPORTS = ("pretrained/report.json", "results/sac/report.json", "results/td3/report.json")
 #: (row label, algorithm key) of the table, in order
 ROWS = (("baseline (zero residual)", "baseline"), ("PPO", "ppo"), ("SAC", "sac"), ("TD3", "td3"))
 
@@ -138,13 +138,12 @@ compliance of the range (c_min = 1), so that end of the interval is below the ra
 controller whose success rate sits just above the 90 % threshold on the stiff bridges
 (19 of 20 episodes) has such a wide interval: 20 episodes cannot tell 95 % from 90 %.
 
-**Status.** On the heel-pad walker (shipped 2026-12-17; the margins depend on the baseline)
-five PPO seeds are trained and evaluated on the `ppo-seeds` branch (`runs/ppo_s0` …
-`runs/ppo_s4`, `results/ppo_seeds/report.json`) but not shipped; SAC and TD3 are still to
-run: `train.py --seeds 0 1 2 3 4` for each algorithm at its default budget, `evaluate.py
---runs …`, and `python -m agents.benchmark`.
-Until then the PPO row is the one shipped policy (`pretrained/`, one seed: its interval is
-over episodes, not seeds).
+**Status.** PPO: the five shipped seeds, `pretrained/ppo_s0` … `pretrained/ppo_s4`
+(`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the heel-pad walker
+of 2026-12-17; seed 0 is the default run), evaluated by `python evaluate.py`. SAC and TD3 are
+still to run: `train.py --algo sac --seeds 0 1 2 3 4` (and `td3`) at the default budget, then
+`evaluate.py --runs runs/sac_s* --out results/sac` (and `td3`) and `python -m agents.benchmark`,
+which reads those reports when they exist.
 
 ## What is reproducible where
 

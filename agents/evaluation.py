@@ -78,8 +78,41 @@ class LearnedController:
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
-        """The model's actions ``(n, 6)`` for raw observations ``(n, obs_dim)`` (SB3's interface)."""
-        return self.model.predict(self.normalize(np.asarray(observation)), state, episode_start, deterministic)
+        """The model's actions ``(n, 6)`` for raw observations ``(n, obs_dim)`` (SB3's interface).
+
+        A batch ``(n, obs_dim)`` with ``deterministic=True`` takes a short path: the policy's
+        own ``_predict`` under ``torch.no_grad`` and SB3's output step (clip, or unscale a
+        squashed action), the same arithmetic as ``model.predict`` to the last bit (tested)
+        without its per-call checks and recursive ``set_training_mode`` (a third of an
+        evaluation step's time at the bisection's 20 walkers). Anything else goes through
+        ``model.predict``.
+        """
+        obs = self.normalize(np.asarray(observation))
+        policy = self.model.policy
+        if not deterministic or obs.ndim != 2 or not hasattr(policy, "_predict"):
+            return self.model.predict(obs, state, episode_start, deterministic)
+        import torch
+
+        if policy.training:  # SB3's predict switches to eval mode on every call; once is enough
+            policy.set_training_mode(False)
+        with torch.no_grad():
+            actions = _deterministic_actions(policy, torch.as_tensor(obs, device=policy.device))
+        actions = actions.cpu().numpy().reshape((-1, *policy.action_space.shape))
+        space = policy.action_space
+        actions = policy.unscale_action(actions) if policy.squash_output else np.clip(actions, space.low, space.high)
+        return actions, state
+
+
+def _deterministic_actions(policy, obs):
+    """``policy._predict(obs, deterministic=True)``; for PPO's Gaussian policy its mean,
+    ``action_net(latent_pi)``, without building the distribution object (the same tensor)."""
+    from stable_baselines3.common.distributions import DiagGaussianDistribution
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    if isinstance(policy, ActorCriticPolicy) and isinstance(policy.action_dist, DiagGaussianDistribution):
+        features = policy.extract_features(obs, policy.pi_features_extractor)
+        return policy.action_net(policy.mlp_extractor.forward_actor(features))
+    return policy._predict(obs, deterministic=True)
 
 
 @dataclass
@@ -277,7 +310,10 @@ class MarginSettings:
 
     c_min: float = 1.0
     c_max: float = 1000.0
-    n_grid: int = 16
+    n_grid: int = 11
+    """11: a factor 2 between neighbours on [1, 1000] (the bisection then takes 4 steps to
+    ``rel_tol`` 0.05); 16 (a factor 1.58) costs a third more episodes for the same critical
+    compliance to within ``rel_tol``."""
     rel_tol: float = 0.05
     threshold: float = 0.9
     n_episodes: int = 20

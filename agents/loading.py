@@ -23,7 +23,21 @@ from .evaluation import LearnedController
 from .factory import ALGOS
 
 __all__ = ["load_controller", "vecnormalize_path_for", "model_algo", "training_env_kwargs", "RunInfo",
-           "check_run_dir", "check_runs", "CallablePolicy", "import_policy"]
+           "check_run_dir", "check_runs", "CallablePolicy", "import_policy", "PRETRAINED_DIR", "PRETRAINED_MODEL",
+           "pretrained_runs"]
+
+#: the shipped policies: one run directory of ``train.py`` per training seed, ``ppo_s<seed>``
+#: (``python train.py --algo ppo --seeds 0 1 2 3 4``), and their ``report.json``
+PRETRAINED_DIR = Path(__file__).resolve().parents[1] / "pretrained"
+#: the default run's policy (seed 0: what ``python train.py --algo ppo`` makes), for the
+#: places that take one model (``load_controller(PRETRAINED_MODEL)``)
+PRETRAINED_MODEL = PRETRAINED_DIR / "ppo_s0" / "best_model.zip"
+
+
+def pretrained_runs() -> list[Path]:
+    """The shipped run directories ``pretrained/ppo_s<seed>``, by seed."""
+    runs = [p for p in PRETRAINED_DIR.glob("ppo_s*") if p.is_dir() and p.name[5:].isdigit()]
+    return sorted(runs, key=lambda p: int(p.name[5:]))
 
 
 def vecnormalize_path_for(model_path: Path) -> Path:
@@ -47,14 +61,13 @@ def vecnormalize_path_for(model_path: Path) -> Path:
 def training_env_kwargs(model_path: str | Path) -> dict[str, Any]:
     """The env overrides (``env_kwargs``) a model was trained with, from its run's config.
 
-    Looks for ``config.yml`` beside the model (a run directory), one folder up (a
-    checkpoint) or ``training_config.yml`` beside it (``pretrained/``); ``{}`` (the default
-    env) if there is none.
+    Looks for ``config.yml`` beside the model (a run directory, as ``pretrained/ppo_s*``)
+    or one folder up (a checkpoint); ``{}`` (the default env) if there is none.
     """
     import yaml
 
     p = Path(model_path)
-    for cfg in (p.with_name("config.yml"), p.parent.parent / "config.yml", p.with_name("training_config.yml")):
+    for cfg in (p.with_name("config.yml"), p.parent.parent / "config.yml"):
         if cfg.is_file():
             try:
                 data = yaml.safe_load(cfg.read_text()) or {}

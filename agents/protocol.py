@@ -149,6 +149,8 @@ class Job:
     seed: int | None = None
     """Training seed (None: the baseline, a given policy, a model without a run)."""
     privileged: bool = False
+    floquet: bool = True
+    """Also its Floquet multiplier (:func:`floquet`), when the run asks for Floquet at all."""
 
 
 def _controller(job: Job):
@@ -203,7 +205,7 @@ def run_job(job: Job, settings, env_kwargs: Mapping[str, Any], with_floquet: boo
         torch.set_num_threads(int(threads))
     controller = _controller(job)
     result = stability_margin(controller, settings, env_kwargs=dict(env_kwargs))
-    result["floquet"] = floquet(controller, env_kwargs) if with_floquet else None
+    result["floquet"] = floquet(controller, env_kwargs) if with_floquet and job.floquet else None
     return add_protocol_keys(result, job.seed, settings.threshold, shown_source(job))
 
 
@@ -267,5 +269,5 @@ def run_jobs(jobs: Sequence[Job], settings, env_kwargs: Mapping[str, Any], with_
 
 
 def job_dict(job: Job) -> dict[str, Any]:
-    """A job as the report records it."""
-    return asdict(job)
+    """A job as the report records it (its source as :func:`shown_source` shows it)."""
+    return {**asdict(job), "source": shown_source(job)}

@@ -33,7 +33,7 @@ swept all the same.
 
 Also checked: the report is the default evaluation of the shipped policy, the documents
 agree on how long the default training run takes (the measurement in pretrained/README.md)
-and on the step count of the best (shipped) model (pretrained/validation_evaluations.json).
+and on the step count of the best model of the default run (pretrained/ppo_s0/evaluations.json).
 """
 
 from __future__ import annotations
@@ -51,7 +51,10 @@ REPORT = ROOT / "pretrained" / "report.json"
 DOCUMENTS = ["README.md", "docs/agents.md", "docs/env.md", "docs/experiments.md", "pretrained/README.md", "train.py",
              "configs/env/bridgewalk.yaml", "configs/agents/ppo.yaml", "configs/agents/sac.yaml",
              "configs/agents/td3.yaml"]
-CONTROLLERS = ("baseline", "learned")
+#: the controllers of the default evaluation and the key of each one's critical f1 (the
+#: baseline's single search reports ``critical_first_frequency``; the PPO seeds' aggregate
+#: ``critical_f1``, the f1 of their IQM)
+CONTROLLERS = {"baseline": "critical_first_frequency", "ppo": "critical_f1"}
 
 NUMBER = r"(?<![\w.])(?P<num>-?\d+(?:\.\d+)?)"
 MARKER = re.compile(NUMBER + r"(?P<gap>[ *%]*)<!--report:(?P<key>[^>]*?)-->")
@@ -152,8 +155,8 @@ def test_the_headline_is_stated(name, report):
     """The README and docs/agents.md do state both critical compliances and their f1 (so a
     document cannot pass by losing its markers)."""
     keys = {m["key"] for m in markers((ROOT / name).read_text(encoding="utf-8"))}
-    for c in CONTROLLERS:
-        assert {f"{c}.critical_compliance", f"{c}.critical_first_frequency"} <= keys, (name, c)
+    for c, f1 in CONTROLLERS.items():
+        assert {f"{c}.critical_compliance", f"{c}.{f1}"} <= keys, (name, c)
 
 
 def test_the_report_is_the_default_evaluation_of_the_shipped_policy(report):
@@ -165,11 +168,17 @@ def test_the_report_is_the_default_evaluation_of_the_shipped_policy(report):
     assert (s["n_episodes"], s["seed"], s["c_min"], s["c_max"], s["n_grid"], s["rel_tol"], s["threshold"]) == (
         defaults.n_episodes, defaults.seed, defaults.c_min, defaults.c_max, defaults.n_grid, defaults.rel_tol,
         defaults.threshold)
-    assert Path(report["metadata"]["model"]).name == evaluate.PRETRAINED.name
+    from agents.loading import pretrained_runs
+
+    shipped = [str((run / "best_model.zip").relative_to(ROOT)) for run in pretrained_runs()]
+    assert len(shipped) >= 5
+    assert [j["source"] for j in report["metadata"]["jobs"] if j["kind"] == "model"] == shipped
     assert set(report["controllers"]) == set(CONTROLLERS)
-    for c in CONTROLLERS:
-        assert report["controllers"][c]["search"]["status"] == "found", c  # the docs state a number, not "> c_max"
-        assert report["controllers"][c]["floquet"]["status"] == "ok", c
+    base = report["controllers"]["baseline"]
+    assert base["search"]["status"] == "found"  # the docs state a number, not "> c_max"
+    assert base["floquet"]["status"] == "ok"
+    assert [r["source"] for r in report["controllers"]["ppo"]["runs"]] == shipped
+    assert all(r["search"]["status"] == "found" for r in report["controllers"]["ppo"]["runs"])
 
 
 def test_the_marker_check_can_fail(report):
@@ -210,7 +219,7 @@ def test_the_default_run_takes_what_was_measured(name):
 
 
 def test_the_best_model_step_is_the_validation_records():
-    history = json.loads((ROOT / "pretrained" / "validation_evaluations.json").read_text())
+    history = json.loads((ROOT / "pretrained" / "ppo_s0" / "evaluations.json").read_text())
     # agents/callbacks.py: best = highest success rate, ties by distance; the first such is kept
     best = max(history, key=lambda h: (h["success_rate"], h["distance_mean"]))["timesteps"]
     ppo = (ROOT / "configs" / "agents" / "ppo.yaml").read_text(encoding="utf-8")

@@ -107,5 +107,5 @@ def test_the_env_of_the_training_run_is_found(tmp_path, trained):
     (run / "config.yml").write_text("n_envs: 2\nenv_kwargs: {privileged: true}\n")
     assert training_env_kwargs(run / "model.zip") == {"privileged": True}
     assert training_env_kwargs(run / "checkpoints" / "model_256_steps.zip") == {"privileged": True}
-    assert training_env_kwargs(ROOT / "pretrained" / "ppo_bridgewalk.zip") == {}
+    assert training_env_kwargs(ROOT / "pretrained" / "ppo_s0" / "best_model.zip") == {}  # a shipped run directory
     assert training_env_kwargs(tmp_path / "elsewhere" / "m.zip") == {}

@@ -53,3 +53,40 @@ def test_baseline_evaluates_with_zero_residual():
     s = summarise_compliance(res)
     assert s["episodes"] == 2 and s["fall_rate"] == 0.0
     assert s["peak_deck_acceleration_median"] > 0.0  # the 10 Hz deck responds to the footfalls
+
+
+def _random_weights(model, seed):
+    import torch
+
+    g = torch.Generator().manual_seed(seed)
+    with torch.no_grad():
+        for p in model.policy.parameters():
+            p.copy_(0.3 * torch.randn(p.shape, generator=g))
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
+def test_learned_controller_short_path_is_sb3_predict(algo):
+    """LearnedController.predict's short path (policy._predict under no_grad, then SB3's
+    clip / unscale) gives model.predict's actions to the last bit, for every algorithm,
+    batch size and a policy left in training mode (as during training's evaluations)."""
+    import gymnasium as gym
+
+    from agents.evaluation import LearnedController
+    from agents.factory import algo_class
+
+    env = gym.make("BridgeWalk-v0")
+    kwargs = {"n_steps": 64, "batch_size": 32} if algo == "ppo" else {"buffer_size": 100, "learning_starts": 10}
+    model = algo_class(algo)("MlpPolicy", env, seed=0, device="cpu", **kwargs)
+    _random_weights(model, 1)  # actions well outside [-1, 1] before the clip / squash
+    model.policy.set_training_mode(True)
+    rng = np.random.default_rng(0)
+    for n in (1, 7, 420):
+        obs = rng.normal(0.0, 3.0, (n, 39)).astype(np.float32)
+        fast, _ = LearnedController(model).predict(obs)
+        ref, _ = model.predict(obs, deterministic=True)
+        assert fast.dtype == ref.dtype and fast.shape == ref.shape == (n, 6)
+        assert np.array_equal(fast, ref)
+        assert np.abs(ref).max() == 1.0  # the clip / squash was exercised

@@ -29,7 +29,7 @@ MARGIN_KEYS = ("critical_compliance", "critical_first_frequency", "critical_comp
 
 
 def test_protocol_keys_are_added_beside_the_old_ones(report):
-    res = {k: copy.deepcopy(v) for k, v in report["controllers"]["learned"].items() if k in MARGIN_KEYS}
+    res = {k: copy.deepcopy(v) for k, v in report["controllers"]["ppo"]["runs"][0].items() if k in MARGIN_KEYS}
     before = copy.deepcopy(res)
     add_protocol_keys(res, 7, 0.9, "x.zip")
     assert {k: res[k] for k in before} == before  # nothing old changed

@@ -7,9 +7,10 @@ import torch
 
 from pathlib import Path
 
+from agents.loading import PRETRAINED_MODEL
 from agents.training import TrainArgs, train
 
-MODEL = str(Path(__file__).resolve().parents[2] / "pretrained" / "ppo_bridgewalk.zip")
+MODEL = str(PRETRAINED_MODEL)
 
 TINY = {"n_steps": 64, "batch_size": 64, "n_epochs": 2, "eval": {"compliances": []}, "checkpoint_freq": 10_000}
 

@@ -14,7 +14,11 @@ REPORT = Path(__file__).resolve().parents[2] / "pretrained" / "report.json"
 def test_the_rule_is_the_searchs_on_its_own_evaluations():
     """On the shipped report's evaluations (grid + bisection) the rule gives the search's answer."""
     report = json.loads(REPORT.read_text())
-    for name, res in report["controllers"].items():
+    # one search per controller evaluated once, one per training seed of an aggregate (its runs)
+    results = [(f"{name} seed {r.get('seed')}", r) for name, res in report["controllers"].items()
+               for r in res.get("runs", [res])]
+    assert len(results) >= 2
+    for name, res in results:
         ev = res["search"]["evaluations"]
         status, crit = critical_from_rates([e["c"] for e in ev], [e["success_rate"] for e in ev],
                                            res["search"]["threshold"])

@@ -1,0 +1,11 @@
+algo: ppo
+config: null
+total_timesteps: null
+n_envs: null
+seed: 4
+device: cpu
+log_dir: runs
+overrides: {}
+progress_bar: false
+verbose: 0
+threads: 1
