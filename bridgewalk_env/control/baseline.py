@@ -44,7 +44,7 @@ import numpy as np
 
 from ..config import check_nonnegative, check_positive, check_range, default_config_path, from_mapping, load_yaml
 
-__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains"]
+__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains", "FEEDFORWARD_DOUBLE_SUPPORT"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,10 @@ class BalanceGains:
             raise ValueError(f"plan_torso must be true or false, got {self.plan_torso!r}")
 
 
+#: how the feed-forward may share the feet's forces in double support (BaselineGains)
+FEEDFORWARD_DOUBLE_SUPPORT = ("pads", "load")
+
+
 @dataclass(frozen=True)
 class BaselineGains:
     """Gains and limits of the baseline for one gait."""
@@ -101,8 +105,17 @@ class BaselineGains:
     landing near a junction replays the jump. k in 1..6: the right leg over the stride of
     footsteps k + 1 and k + 2, past the transient (the shipped gains: normal 3, legs-together
     2; docs/gait.md "Baseline controller")."""
+    feedforward_double_support: str = "pads"
+    """How the feed-forward's inverse dynamics shares the feet's forces in double support:
+    ``pads`` as the pads push (the feet's internal squeeze and the opposed hip torques it
+    needs included; the shipped gains), ``load`` the horizontal force shared by vertical load,
+    no squeeze (:func:`bridgewalk_env.gait.inverse_dynamics.without_squeeze`: smooth hip
+    torques; docs/gait.md "Status")."""
 
     def __post_init__(self) -> None:
+        if self.feedforward_double_support not in FEEDFORWARD_DOUBLE_SUPPORT:
+            raise ValueError(f"feedforward_double_support must be one of {', '.join(FEEDFORWARD_DOUBLE_SUPPORT)}, "
+                             f"got {self.feedforward_double_support!r}")
         for name in ("hip", "knee", "ankle"):
             check_positive(f"torque_limit.{name}", getattr(self.torque_limit, name))
         if self.feedforward_from not in range(7):

@@ -25,7 +25,8 @@ from .load import cop_backward_travel, plan_load_measures
 from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
-           "standing_height", "SUPPORT_MIN", "normative_angle_excess", "penetration_allowance"]
+           "standing_height", "SUPPORT_MIN", "normative_angle_excess", "penetration_allowance", "without_squeeze",
+           "LOADED_POINT"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -60,6 +61,67 @@ def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[
     a_t = np.linalg.solve(H[:3, :3], r[:3] - H[:3, 3:] @ psidd)
     u = H[3:, :3] @ a_t + H[3:, 3:] @ psidd - r[3:]
     return a_t, u
+
+
+#: vertical force above which a contact point counts as loaded in :func:`without_squeeze`, N
+LOADED_POINT = 1.0
+
+
+def without_squeeze(body: HumanBody, q, grf, u) -> tuple[np.ndarray, np.ndarray]:
+    """Joint torques of an inverse-dynamics run with the feet's double-support squeeze removed.
+
+    Under inverse dynamics (rigid, prescribed joints) the two planted feet push against each
+    other through their pads: antisymmetric horizontal forces that move no torso but need
+    opposed hip torques (the shipped normal plan: up to −220 N m at the stance hip), which a
+    closed loop that lifts the trailing foot a little early leaves unopposed. Here, wherever
+    both feet carry load, the loaded points' forces are shared out again: the horizontal
+    total in proportion to each point's vertical force (every point's force then points
+    along the resultant: no internal force between the feet), then the least correction
+    (least squares over the loaded points' x and y forces) that gives back the torso rows of
+    the generalised force exactly — the total force and its moment about the torso, which the
+    pads' height differences (up to ~2 cm of pad compression under a loaded toe: ~4 N m)
+    would otherwise change. So the torso's accelerations stay, and the joint torques change by
+    Δu = −(Σ_c J_cᵀ Δf_c)_ψ (eq. 10: u = H_ψt a_t + H_ψψ ψ̈ − r_ψ, the contact forces in r).
+    Single support is left exactly as it is (forces within one foot change no joint torque).
+
+    Parameters
+    ----------
+    body : HumanBody
+    q : (n, 9) array
+        Configurations of the samples.
+    grf : (n, 4, 2) array
+        Force of the ground on heel_r, toe_r, heel_l, toe_l (x, y), N.
+    u : (n, 6) array
+        The run's joint torques, N·m.
+
+    Returns
+    -------
+    u : (n, 6) array
+        The torques without the squeeze.
+    grf : (n, 4, 2) array
+        The point forces they belong to, N.
+    """
+    from ..human.body import CONTACT_POINTS
+
+    q, grf, u = np.asarray(q, dtype=float), np.asarray(grf, dtype=float), np.asarray(u, dtype=float)
+    out, f_out = u.copy(), grf.copy()
+    loaded = grf[:, :, 1] > LOADED_POINT
+    both = (loaded[:, 0] | loaded[:, 1]) & (loaded[:, 2] | loaded[:, 3])
+    for i in np.flatnonzero(both):
+        on = np.flatnonzero(loaded[i])
+        jac = np.stack([body.point_state(q[i], np.zeros(9), CONTACT_POINTS[c][1], body.tree.contact_local[c])[2]
+                        for c in on])  # (L, 2, 9)
+        fy = grf[i, on, 1]
+        target = np.zeros((on.size, 2))
+        target[:, 0] = fy / fy.sum() * grf[i, :, 0].sum() - grf[i, on, 0]
+        # least change from the target that keeps the torso rows: A d = 0, A = torso rows of Jᵀ
+        A = jac[:, :, :3].reshape(-1, 3).T  # (3, 2L): d ordered (x0, y0, x1, y1, ...)
+        d = target.ravel()
+        d = d - A.T @ np.linalg.solve(A @ A.T, A @ d)
+        df = d.reshape(-1, 2)
+        f_out[i, on] += df
+        out[i] -= np.einsum("lk,lkj->j", df, jac)[3:]
+    return out, f_out
 
 
 def standing_height(body: HumanBody, plan: GaitPlan, t: float = 0.0, penetration: float = 1e-3) -> float:

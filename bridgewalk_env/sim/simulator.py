@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..config import check_positive
-from ..control.baseline import BaselineGains, load_baseline_gains
-from ..gait.inverse_dynamics import simulate_plan
+from ..control.baseline import FEEDFORWARD_DOUBLE_SUPPORT, BaselineGains, load_baseline_gains
+from ..gait.inverse_dynamics import simulate_plan, without_squeeze
 from ..gait.library import check_foot_model, load_gait
 from ..gait.spline import GaitPlan
 from ..human.body import HumanBody, _as_vector
@@ -34,7 +34,8 @@ PERTURB_JOINT_DEG = 2.0
 PERTURB_TORSO_SPEED = 0.05
 
 
-def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0) -> np.ndarray:
+def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0,
+                      double_support: str = "pads") -> np.ndarray:
     """The right leg's inverse-dynamics torque over one stride, and the torso's pitch and
     rate there: (n, 5), n = one stride of ``dt`` samples.
 
@@ -46,10 +47,20 @@ def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0)
     table has no jump where the footsteps meet. Row j is always stride phase j / n of the
     plan clock: for odd k the stride starts with footstep k + 2 (footstep k + 1 is the
     second half of its stride).
+
+    ``double_support``: ``"pads"`` the torques with the feet's forces as the inverse
+    dynamics' pads share them, ``"load"`` without the feet's squeeze
+    (:func:`bridgewalk_env.gait.inverse_dynamics.without_squeeze`;
+    :attr:`BaselineGains.feedforward_double_support`).
     """
+    if double_support not in FEEDFORWARD_DOUBLE_SUPPORT:
+        raise ValueError(f"double_support must be one of {', '.join(FEEDFORWARD_DOUBLE_SUPPORT)}, got "
+                         f"{double_support!r}")
     sim = simulate_plan(plan, body, skip + 2.0 if skip else 1.0, dt)  # footsteps to simulate
     if sim["status"] != 0:
         raise FloatingPointError(f"inverse dynamics of gait {plan.name!r} failed (status {sim['status']})")
+    if double_support == "load":
+        sim["u"], _ = without_squeeze(body, sim["q"][:-1], sim["grf"], sim["u"])
     if skip:
         n = int(round(plan.step_time / dt))
         rows = slice(skip * n, (skip + 2) * n)
@@ -117,7 +128,8 @@ class WalkSimulator:
             raise ValueError(f"ctrl_dt must be a positive multiple of dt = {dt}, got {ctrl_dt}")
         self.ctrl_dt = self.n_sub * dt
         self.breaks, self.coefs = self.plan.kernel_arrays()
-        self.uff = feedforward_table(self.plan, self.body, dt, self.gains.feedforward_from)
+        self.uff = feedforward_table(self.plan, self.body, dt, self.gains.feedforward_from,
+                                     self.gains.feedforward_double_support)
         self.speed = self.plan.step_length / self.plan.step_time
         self.gain_array = self.gains.kernel_array(self.speed)
         self.touchdowns = np.asarray(self.plan.touchdowns, dtype=float)

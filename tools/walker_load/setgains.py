@@ -13,7 +13,8 @@ while end < len(lines) and (lines[end].startswith(" ") or lines[end] == ""):
     end += 1
 j = lambda d: "{" + ", ".join(f"{k}: {v:.4f}" for k, v in d.items()) + "}"
 b = g["balance"]
-block = [f"{gait}:", f"  # walker-load branch: {note}"] + ([f"  feedforward_from: {g['feedforward_from']}"] if g.get("feedforward_from") else []) + [
+block = [f"{gait}:", f"  # walker-load branch: {note}"] + ([f"  feedforward_from: {g['feedforward_from']}"] if g.get("feedforward_from") else []) + (
+         [f"  feedforward_double_support: {g['feedforward_double_support']}"] if g.get("feedforward_double_support", "pads") != "pads" else []) + [
          f"  kp: {j(g['kp'])}   # N m/rad", f"  kd: {j(g['kd'])}       # N m s/rad",
          f"  torque_limit: {{hip: {g['torque_limit']['hip']}, knee: {g['torque_limit']['knee']}, ankle: {g['torque_limit']['ankle']}}}  # N m",
          "  balance:", f"    torso_kp: {b['torso_kp']:.4f}         # N m/rad", f"    torso_kd: {b['torso_kd']:.4f}          # N m s/rad",

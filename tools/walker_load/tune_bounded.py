@@ -1,7 +1,9 @@
 """The normal baseline's tune (graded, load factor) with some gain bounds replaced: e.g. a
 compliant knee (people's knee quasi-stiffness in weight acceptance ≈ 180-450 N m/rad;
 Shamaei et al. 2013, Pfeifer et al. 2014), the start clipped into the box.
-PYTHONPATH=$PWD python tools/walker_load/tune_bounded.py OUT.json SEED kp_knee=150:500 kd_knee=2:40 ..."""
+PYTHONPATH=$PWD python tools/walker_load/tune_bounded.py OUT.json SEED kp_knee=150:500 kd_knee=2:40 ...
+Environment: GAIT (normal), LOAD_SKIP (deficits left out of the load factor), MAXITER (12), WORKERS (-1: all
+cores), FF_DS (the feed-forward's double-support split, pads | load; default: the config's)."""
 import sys, json, time
 from dataclasses import asdict
 import numpy as np
@@ -38,6 +40,9 @@ def main():
         k, v = kv.split("="); lo, hi = map(float, v.split(":")); bounds[T.GAIN_NAMES.index(k)] = (lo, hi)
     T.GAIN_BOUNDS = tuple(bounds)
     shipped = load_baseline_gains(GAIT)
+    if os.environ.get("FF_DS"):  # the feed-forward's double-support split (pads | load)
+        from dataclasses import replace
+        shipped = replace(shipped, feedforward_double_support=os.environ["FF_DS"])
     x0 = np.clip(T.vector_from_gains(shipped), [b[0] for b in bounds], [b[1] for b in bounds])
     seeds = (None, 0, 1, 2, 3) if GAIT == "normal" else (None, 0, 1, 2)  # as tune.sh / tune_lt.sh
     load = GAIT == "normal"  # the load factor's bands are normal walking's
@@ -45,7 +50,7 @@ def main():
     before = T.robustness(WalkSimulator(GAIT, gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, load)
     print("start (clipped)", before, flush=True)
     gains, score, info = T.tune_baseline(GAIT, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=int(os.environ.get("MAXITER", "12")), popsize=6, seed=seed,
-                                         workers=-1, graded=True, load=load,
+                                         workers=int(os.environ.get("WORKERS", "-1")), graded=True, load=load,
                                          callback=lambda x, convergence: print("  generation %.0f s" % (time.perf_counter() - t0), flush=True))
     rec = {"gait": GAIT, "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
            "gains_full": asdict(gains), "bounds": bounds, "load_skip": SKIP, "wall_time_s": time.perf_counter() - t0}
