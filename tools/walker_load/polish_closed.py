@@ -2,19 +2,21 @@
 
 The plan's cost J judges the plan under inverse dynamics; the closed loop (baseline gains,
 feed-forward without the double-support squeeze) turns the plan's first-hump shoulder into a
-second bump. Here each candidate plan is also walked by the baseline (12 footsteps, rigid
+second bump. Here each candidate plan is also walked by the baseline (FOOTSTEPS, rigid
 ground, nominal start) and J gets
 
-    (W_SHAPE * force_deviation)^2 + W_MAXIMA * extra_maxima + FALL (if it does not walk 12)
+    (W_SHAPE * force_deviation)^2 + W_MAXIMA * extra_maxima + W_DLF * dlf_excess + FALL (if it falls)
 
 of the closed loop after its first 4 footsteps (``plan_load_measures`` against Gutenberg's
-mean per-foot force, as the plan's own ``grf_shape`` term). Powell in the bounded box around
-the start (``JR`` degrees, default 3), as polish.py.
+mean per-foot force, as the plan's own ``grf_shape`` term), the candidate's landings (its
+phase-reset touchdowns) found anew each time. Powell in the bounded box around the start
+(``JR`` degrees, default 3), as polish.py.
 
 PYTHONPATH=$PWD python tools/walker_load/polish_closed.py START.json OUT.json MAXFEV [GAINS.json] [KEY=VALUE ...]
 (GAINS.json: a tune record whose gains_full are walked, default the shipped normal gains; the
 feed-forward is always the squeeze-free one; KEY=VALUE: CostWeights overrides.)
-Environment: W_SHAPE (15), W_MAXIMA (0.5), FALL (100), JR (3).
+Environment: W_SHAPE (15), W_MAXIMA (0.5), W_DLF (0; on Σ max(0, DLF2..4 − 0.1)), FALL (100), JR (3),
+FOOTSTEPS (12 walked, the first 4 not judged).
 """
 import json
 import os
@@ -39,7 +41,8 @@ from bridgewalk_env.control.baseline import BaselineGains
 W_SHAPE = float(os.environ.get("W_SHAPE", "15"))
 W_MAXIMA = float(os.environ.get("W_MAXIMA", "0.5"))
 FALL = float(os.environ.get("FALL", "100"))
-FOOTSTEPS, SKIP = 12, 4
+W_DLF = float(os.environ.get("W_DLF", "0"))
+FOOTSTEPS, SKIP = int(os.environ.get("FOOTSTEPS", "12")), 4
 
 
 def closed_loop(plan, body, gains, normative):
@@ -61,7 +64,7 @@ def closed_loop(plan, body, gains, normative):
     g[:, 0], g[:, 2] = feet[:, 0], feet[:, 1]  # plan_load_measures sums each foot's two points
     m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
                            reference=(normative.stance_percent, normative.force_mean))
-    term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"]
+    term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
     return term, m
 
 
@@ -89,7 +92,8 @@ def main():
 
     def f(x):
         j = obj(x)
-        c, m = closed_loop(plan0.with_parameters(x), body, gains, normative)
+        plan = plan0.with_parameters(x)
+        c, m = closed_loop(replace(plan, touchdowns=plan_landings(plan, body)), body, gains, normative)
         total = j + c
         best["n"] += 1
         if total < best["J"]:
@@ -114,8 +118,9 @@ def main():
     record.update({"J_start": float(obj(x0)), "J_optimised": float(j1),
                    "terms_optimised": {k: float(v) for k, v in terms.items()}, "weights": asdict(weights),
                    "polish": {"method": "Powell", "evaluations": int(res.nfev), "start": start,
-                              "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "FALL": FALL,
+                              "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "W_DLF": W_DLF, "FALL": FALL,
                                               "footsteps": FOOTSTEPS, "skip": SKIP,
+                                              "gains": asdict(gains),
                                               "feedforward_double_support": "load",
                                               "term_start": float(f0 - obj(x0)), "term": float(c1),
                                               "measures": {k: float(v) for k, v in m1.items()}}}})

@@ -3,7 +3,8 @@ compliant knee (people's knee quasi-stiffness in weight acceptance ≈ 180-450 N
 Shamaei et al. 2013, Pfeifer et al. 2014), the start clipped into the box.
 PYTHONPATH=$PWD python tools/walker_load/tune_bounded.py OUT.json SEED kp_knee=150:500 kd_knee=2:40 ...
 Environment: GAIT (normal), LOAD_SKIP (deficits left out of the load factor), MAXITER (12), WORKERS (-1: all
-cores), FF_DS (the feed-forward's double-support split, pads | load; default: the config's)."""
+cores), FF_DS (the feed-forward's double-support split, pads | load; default: the config's), PLAN (a gait
+file to tune for; default the shipped plan of GAIT)."""
 import sys, json, time
 from dataclasses import asdict
 import numpy as np
@@ -47,12 +48,16 @@ def main():
     seeds = (None, 0, 1, 2, 3) if GAIT == "normal" else (None, 0, 1, 2)  # as tune.sh / tune_lt.sh
     load = GAIT == "normal"  # the load factor's bands are normal walking's
     t0 = time.perf_counter()
-    before = T.robustness(WalkSimulator(GAIT, gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, load)
+    walked = GAIT
+    if os.environ.get("PLAN"):  # a gait file to tune for instead of the shipped plan
+        from bridgewalk_env.gait.library import load_gait
+        walked = load_gait(os.environ["PLAN"])
+    before = T.robustness(WalkSimulator(walked, gains=T.gains_from_vector(x0, shipped)), seeds, 16, True, load)
     print("start (clipped)", before, flush=True)
-    gains, score, info = T.tune_baseline(GAIT, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=int(os.environ.get("MAXITER", "12")), popsize=6, seed=seed,
+    gains, score, info = T.tune_baseline(walked, shipped, x0=x0, seeds=seeds, n_steps=16, maxiter=int(os.environ.get("MAXITER", "12")), popsize=6, seed=seed,
                                          workers=int(os.environ.get("WORKERS", "-1")), graded=True, load=load,
                                          callback=lambda x, convergence: print("  generation %.0f s" % (time.perf_counter() - t0), flush=True))
-    rec = {"gait": GAIT, "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
+    rec = {"gait": GAIT, "plan": os.environ.get("PLAN"), "robustness_before": before, "robustness": score, "gains": dict(zip(T.GAIN_NAMES, info["x"])),
            "gains_full": asdict(gains), "bounds": bounds, "load_skip": SKIP, "wall_time_s": time.perf_counter() - t0}
     json.dump(rec, open(out, "w"), indent=2)
     print(json.dumps({k: rec[k] for k in ("robustness_before", "robustness", "gains")}, indent=2))
