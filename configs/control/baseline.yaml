@@ -20,15 +20,16 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: softknee10: tune_bounded LOAD_SKIP=coverage from softknee6 with feedforward_from 3 (the table in phase, no wrap jump)
+  # walker-load branch: gains tune_q8_split1 for plan q9 (robustness 0.400 -> 0.603), the feed-forward without the double-support squeeze
   feedforward_from: 3
-  kp: {hip: 659.4831, knee: 479.3221, ankle: 779.9929}   # N m/rad
-  kd: {hip: 29.2163, knee: 5.8069, ankle: 45.3399}       # N m s/rad
+  feedforward_double_support: load
+  kp: {hip: 1497.1029, knee: 464.3873, ankle: 772.8570}   # N m/rad
+  kd: {hip: 66.9698, knee: 4.9326, ankle: 57.4412}       # N m s/rad
   torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
   balance:
-    torso_kp: 1206.6279         # N m/rad
-    torso_kd: 29.1080          # N m s/rad
-    swing_velocity_gain: 0.3860 # rad per m/s
+    torso_kp: 1359.3977         # N m/rad
+    torso_kd: 97.4617          # N m s/rad
+    swing_velocity_gain: 0.1545 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
   # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains
