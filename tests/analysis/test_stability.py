@@ -180,12 +180,7 @@ def step_map():
     return m
 
 
-@pytest.mark.parametrize("gait", [pytest.param("normal", marks=pytest.mark.xfail(strict=True, reason=(
-    "open: for the re-tuned normal baseline (soft, slow heel descent: 0.11-0.16 m/s at the 5 mm "
-    "section) the substep-aligned stride map does not contract: from the walked state the residual "
-    "is 4e-3 and grows ~1.3x per iteration (0.03 after 80; its Jacobian there has |lambda| 1.33, in "
-    "the joint rates), while the walk itself is bounded (20/20 perturbed starts) and the env's map "
-    "(agents.stepmap, the walk's own substep alignment) gives 0.588; see docs/experiments.md"))),
+@pytest.mark.parametrize("gait", ["normal",  # q9 + tune_q8_split1: contracts at ~0.44 per stride
     pytest.param("legs-together", marks=pytest.mark.xfail(strict=True, reason=(
         "open: for the heel-pad legs-together baseline the iteration settles at |P(x) - x| = 0.2755 from "
         "the walked state (0.247 -> 0.2755 in 8 iterations, then constant): a cycle of P, not a fixed "

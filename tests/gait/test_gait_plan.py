@@ -136,19 +136,55 @@ def test_planned_touchdowns_are_where_the_plan_lands(body, name):
         assert gap < 0.01, (landings, plan.touchdowns)
 
 
-@pytest.mark.parametrize("name, factor", [("normal", 2.0), ("legs-together", 1.0)])
+@pytest.mark.parametrize("name, factor", [("normal", 1.5), ("legs-together", 1.0)])
 def test_optimised_gait_is_no_worse_than_its_initial_guess(name, factor, body):
     """J of the shipped plan and of its template, both under the weights the plan was
     last optimised with (recorded in its file; both judged over four footsteps). On the
     heel pad the templates start close (docs/gait.md): the normal plan's rounds (DE, then
-    Powell polishes under changing weights) halve its template's J under the last weights;
-    the legs-together plan is its template's 32-point fit (a DE round from it found nothing
-    better), so J must not rise."""
+    Powell polishes under changing weights) take its template's J from 40.3 to under two
+    thirds under the last weights (the last two polishes minimised J plus the closed loop's
+    force shape, which J does not see: J rose 18.0 → 24.6 there while the closed loop lost its
+    extra maxima, test below); the legs-together plan is its template's 32-point fit (a DE
+    round from it found nothing better), so J must not rise."""
     plan = load_gait(name)
     weights = CostWeights(**plan.meta["optimisation"]["weights"])
     j0 = footstep_cost(initial_plan(name, body), body, weights)
     j1 = footstep_cost(plan, body, weights)
     assert j1 * factor <= j0 * (1 + 1e-9), (j0, j1)
+
+
+def test_the_normal_plans_last_polish_lowered_its_closed_loop_term(body):
+    """The shipped normal plan's last polish (tools/walker_load/polish_closed.py) minimised J
+    plus its closed loop's force-shape term; its record holds the term at the start and at the
+    end, and the shipped plan walked by the shipped baseline gives the recorded end term."""
+    import dataclasses
+
+    from bridgewalk_env.control.baseline import load_baseline_gains
+    from bridgewalk_env.gait.load import plan_load_measures
+    from bridgewalk_env.gait.normative import load_normative
+    from bridgewalk_env.sim.simulator import WalkSimulator
+
+    plan = load_gait("normal")
+    cl = plan.meta["optimisation"]["polish"]["closed_loop"]
+    assert cl["term"] < cl["term_start"] and cl["measures"]["extra_maxima"] == 0.0
+    gains = load_baseline_gains("normal")
+    assert gains.feedforward_double_support == cl["feedforward_double_support"]
+    sim = WalkSimulator("normal", body=body)
+    sim.reset()
+    out = sim.run(cl["footsteps"], record=True)
+    assert out["steps_completed"] >= cl["footsteps"]
+    tr = out["trajectory"]
+    per = int(round(plan.step_time / sim.ctrl_dt))
+    k0, n = cl["skip"] * per, (cl["footsteps"] - cl["skip"] - 1) * per
+    feet = tr["grf"][k0:k0 + n]
+    g = np.zeros((len(feet), 4, 2))
+    g[:, 0], g[:, 2] = feet[:, 0], feet[:, 1]
+    nm = load_normative()
+    m = plan_load_measures(tr["t"][k0:k0 + n + 1] - tr["t"][k0], tr["q"][k0:k0 + n + 1], g, body.weight,
+                           plan.step_time, cl["footsteps"] - cl["skip"] - 1, reference=(nm.stance_percent, nm.force_mean))
+    assert m["extra_maxima"] == 0.0
+    # the polish walked the tune's gains; the config holds them to 4 decimals (1e-6 BW here)
+    assert m["force_deviation"] == pytest.approx(cl["measures"]["force_deviation"], abs=1e-4)
 
 
 def test_cost_of_a_plan_through_the_ground_is_large_and_finite(body):

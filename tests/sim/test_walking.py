@@ -106,7 +106,7 @@ def test_the_stride_table_holds_the_plans_torso_and_the_balance_law_follows_it()
                 row = skip * n + (k + (half - skip % 2) * n) % (2 * n) if skip else k
                 got = torso_ref_eval(t + half * T, sim.uff, T)
                 assert got == pytest.approx((ref["q"][row, 2], ref["qd"][row, 2]), abs=1e-9)
-    assert np.ptp(sim.uff[:, 3]) > np.radians(1)  # the normal plan's torso rocks a few degrees
+    assert np.ptp(sim.uff[:, 3]) > np.radians(0.5)  # the normal plan's torso rocks about a degree
     # the balance law: right foot loaded, left in swing
     q, qd = np.zeros(9), np.zeros(9)
     q[2], qd[2] = 0.05, 0.3
