@@ -197,8 +197,9 @@ def test_baseline_stride_map_contracts(step_map, gait):
     assert step_map.n == 18 and len(step_map.names) == 18
 
 
-@pytest.mark.xfail(strict=True, reason="open: the substep-aligned map does not converge for the re-tuned "
-                   "normal baseline (see test_baseline_stride_map_contracts)")
+@pytest.mark.xfail(strict=True, reason="open: for the q9 normal baseline the substep-aligned map converges "
+                   "(residual 9e-11, |lambda|max 0.433, eps-check 0.433) but a 1e-6 random perturbation of its fixed "
+                   "point decays at 0.58 per stride over strides 6-14, not at the largest multiplier's rate")
 @pytest.mark.slow
 def test_baseline_multipliers_inside_the_unit_circle_and_match_the_decay():
     res = baseline_floquet("normal")
