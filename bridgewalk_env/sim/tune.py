@@ -21,8 +21,10 @@ __all__ = ["GAIN_NAMES", "GAIN_BOUNDS", "gains_from_vector", "vector_from_gains"
 
 GAIN_NAMES = ("kp_hip", "kp_knee", "kp_ankle", "kd_hip", "kd_knee", "kd_ankle",
               "torso_kp", "torso_kd", "swing_velocity_gain")
-#: search box: N m/rad, N m s/rad, N m/rad, N m s/rad, rad/(m/s)
-GAIN_BOUNDS = ((100, 4000), (100, 4000), (50, 2000), (5, 120), (5, 120), (2, 60),
+#: search box: N m/rad, N m s/rad, N m/rad, N m s/rad, rad/(m/s); the knee's damping from 2
+#: N m s/rad (the shipped normal gains' compliant, lightly damped knee: Kd 4.9, tuned in
+#: kd_knee 2-40 by tools/walker_load/tune_bounded.py)
+GAIN_BOUNDS = ((100, 4000), (100, 4000), (50, 2000), (5, 120), (2, 120), (2, 60),
                (0, 1500), (0, 150), (0, 0.6))
 
 
