@@ -14,10 +14,9 @@ from bridgewalk_env.gait.library import load_gait
 #: re-optimisation; for the re-tuned one it does not converge (SIMULATOR_MAP_OPEN) while this
 #: env map gives 0.588, confirmed by eps/10 and by the decay of perturbations (slow test).
 SIMULATOR_MAP_OPEN = pytest.mark.xfail(strict=True, reason=(
-    "open: the substep-aligned stride map of sim.stride_map does not converge to a fixed point "
-    "for the re-tuned normal baseline (residual 0.03 after 80 iterations, |lambda| 1.33 in the joint "
-    "rates there) while the walk is stable: this env map gives 0.588, eps/10 0.588, perturbation "
-    "decay 0.585-0.595 per stride (docs/experiments.md)"))
+    "open: for the q9 normal baseline the substep-aligned stride map of sim.stride_map converges "
+    "(residual 9e-11, |lambda|max 0.433) but this env map gives 0.64 (eps/10 0.64, perturbation decay "
+    "0.59-0.66 per stride): the two maps of one walk disagree (docs/experiments.md)"))
 #: Tolerance of the agreement with that map, once it converges. With zero residual the
 #: env's loop is the simulator's, bit for bit; what differs is the map: sim.stride_map
 #: differentiates one stride with the substep grid re-aligned at its section, while here
@@ -68,8 +67,7 @@ def test_baseline_map_is_computed_at_the_plans_stride(baseline_result):
     assert all(abs(p["steps"] - planned) <= 0.03 * planned for p in r["per_stride"]), (r["per_stride"], planned)
 
 
-@HEEL_PAD_OPEN
-def test_baseline_map_is_stable(baseline_result):
+def test_baseline_map_is_stable(baseline_result):  # q9: 0.64 (the walker with the ripple: 1.16, an xfail)
     assert baseline_result["max_modulus"] < 1.0
 
 
