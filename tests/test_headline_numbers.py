@@ -178,7 +178,8 @@ def test_the_report_is_the_default_evaluation_of_the_shipped_policy(report):
     assert base["search"]["status"] == "found"  # the docs state a number, not "> c_max"
     assert base["floquet"]["status"] == "ok"
     assert [r["source"] for r in report["controllers"]["ppo"]["runs"]] == shipped
-    assert all(r["search"]["status"] == "found" for r in report["controllers"]["ppo"]["runs"])
+    # a number or "> 1000" (passes every compliance of the range), never a search that failed
+    assert all(r["search"]["status"] in ("found", "above_range") for r in report["controllers"]["ppo"]["runs"])
 
 
 def test_the_marker_check_can_fail(report):

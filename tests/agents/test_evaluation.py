@@ -35,7 +35,7 @@ def _gym_episode(c, seed, action, max_steps):
 
 def test_episode_equals_the_gym_episode():
     """Episode (c, s) of the batch engine is env.reset(seed=s, options={'compliance': c}) step for step."""
-    action = np.array([-1, 0.2, 0, -1, 0.2, 0], dtype=np.float32)  # falls within ~2 s
+    action = np.array([-1, -1, 0, -1, -1, 0], dtype=np.float32)  # hips extend, knees flex: falls within ~2.2 s
     res = run_episodes(_Constant(action), [2.0, 30.0], 2, seed=123, max_episode_steps=400, with_mos=False)
     assert [(r.compliance, r.seed) for r in res] == [(2.0, 123), (2.0, 124), (30.0, 123), (30.0, 124)]
     for r in res:

@@ -38,4 +38,7 @@ def test_the_shipped_seeds_meet_the_protocols_acceptance():
     assert ppo["critical_f1_ci95"][1] < base["critical_f1_ci95"][0]  # softer deck, lower f1
     for run in ppo["runs"]:
         assert run["rigid"]["success_rate"] >= 0.95 and run["nominal"]["success_rate"] >= 0.95, run["seed"]
-        assert run["critical_first_frequency"] > 0.0
+        if run["search"]["status"] == "found":
+            assert run["critical_first_frequency"] > 0.0
+        else:  # passes every compliance of the range: its margin is at least the range's end
+            assert run["search"]["status"] == "above_range" and run["critical_compliance_lower_bound"] == 1000.0

@@ -50,11 +50,6 @@ def baseline_result():
     return controller_floquet(BaselinePolicy(), n_strides=2, check=False, decay=False)
 
 
-HEEL_PAD_OPEN = pytest.mark.xfail(strict=True, reason=(
-    "open (issue 15): the heel-pad normal baseline's env map has max |lambda| 1.162 (eps/10: 1.162), "
-    "its eigenvector along the walking speed (a 1e-6 speed perturbation grows x1.77 per stride, a random "
-    "one decays x0.50), while the walk stays bounded (20/20 perturbed starts complete 30 footsteps); "
-    "docs/experiments.md"))
 
 
 def test_baseline_map_is_computed_at_the_plans_stride(baseline_result):
@@ -89,15 +84,20 @@ def test_result_is_deterministic_and_json(baseline_result):
     assert json.loads(text)["max_modulus"] == baseline_result["max_modulus"]
 
 
-def test_positive_speed_feedback_is_less_stable(baseline_result):
-    r = controller_floquet(_speed_feedback(-1.0), n_strides=2, check=False, decay=False)  # measured 4.8
-    json.dumps(r, allow_nan=False)
-    assert r["obs_memory"] and len(r["coordinates"]) == 26
-    assert r["status"] == "fell" or r["max_modulus"] > baseline_result["max_modulus"] + 0.05
+def test_speed_feedback_moves_the_multiplier_both_ways(baseline_result):
+    """An ankle residual on the speed error, one sign and the other: the multiplier moves to either
+    side of the baseline's (q9: gain -3 -> 0.45, +3 -> 1.10 against 0.64; the walker with the
+    ripple went unstable with gain -1), so the map sees the controller through its observation."""
+    lo, hi = (controller_floquet(_speed_feedback(g), n_strides=2, check=False, decay=False) for g in (-3.0, 3.0))
+    json.dumps(lo, allow_nan=False)
+    assert lo["obs_memory"] and len(lo["coordinates"]) == 26
+    assert lo["status"] == hi["status"] == "ok"
+    assert lo["max_modulus"] < baseline_result["max_modulus"] - 0.05
+    assert hi["max_modulus"] > max(1.0, baseline_result["max_modulus"] + 0.05)
 
 
 def test_a_falling_controller_is_reported():
-    push = np.array([1, 0, 0, 1, 0, 0], dtype=np.float32)  # full hip-flexion residual: falls within ~2.1 s
+    push = np.array([0, -1, 0, 0, -1, 0], dtype=np.float32)  # full knee-flexion residual: falls within ~2.5 s
     r = controller_floquet(_Policy(lambda o: np.tile(push, (o.shape[0], 1)), "push"), n_strides=1, n_settle=2,
                            check=False, decay=False)
     assert r["status"] == "fell" and r["max_modulus"] is None and "fell" in r["message"]
@@ -113,11 +113,10 @@ def test_bad_arguments():
         controller_floquet(compliance=0.0)
 
 
-@HEEL_PAD_OPEN
 @pytest.mark.slow
 def test_live_baseline_floquet_and_eps_check():
     """eps and eps/10 agree, and two perturbed walkers decay at the same rate per stride."""
-    r = controller_floquet(n_strides=12)  # paper foot: 0.588, eps/10 0.588, decay 0.595 (speed), 0.585 (random); heel pad 1.158
+    r = controller_floquet(n_strides=12)  # paper foot: 0.588, eps/10 0.588, decay 0.595 (speed), 0.585 (random); heel pad q7 1.158, q9 0.64
     assert r["max_modulus"] < 1.0
     assert r["check"]["max_modulus_eps_div_10"] == pytest.approx(r["max_modulus"], abs=0.01)
     # the decay of two walkers over 12 strides is a noisier estimate of the same rate

@@ -20,7 +20,8 @@ def test_matches_dummy_vec_env_through_resets():
     n_done = 0
     for _ in range(steps):
         a = rng.uniform(-1, 1, (n, 6)).astype(np.float32)
-        a[:, [0, 3]] = -1.0  # hips driven to extend: walkers fall within ~1.6-2.7 s, envs reset
+        a[:, [0, 3]] = -1.0  # hips driven to extend, knees to flex: walkers fall within ~2-2.5 s, envs reset
+        a[:, [1, 4]] = -1.0
         o1, r1, d1, i1 = ours.step(a)
         o2, r2, d2, i2 = ref.step(a)
         np.testing.assert_array_equal(o1, o2)

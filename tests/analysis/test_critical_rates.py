@@ -22,7 +22,9 @@ def test_the_rule_is_the_searchs_on_its_own_evaluations():
         ev = res["search"]["evaluations"]
         status, crit = critical_from_rates([e["c"] for e in ev], [e["success_rate"] for e in ev],
                                            res["search"]["threshold"])
-        assert (status, crit) == (res["search"]["status"], res["critical_compliance"]), name
+        # passing the whole range: the rule gives its top, the report a lower bound there
+        expected = res["critical_compliance"] if status != "above_range" else res["critical_compliance_lower_bound"]
+        assert (status, crit) == (res["search"]["status"], expected), name
 
 
 def test_the_rule_on_known_curves():
