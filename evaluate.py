@@ -33,9 +33,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from agents.loading import PRETRAINED_DIR as PRETRAINED  # noqa: E402 (the shipped run directories ppo_s<seed>)
-
 ROOT = Path(__file__).resolve().parent
+PRETRAINED = ROOT / "pretrained"  # the shipped run directories ppo_s<seed> and their report
 DEFAULT_OUT = "results/evaluation"  # with --model, --runs, --policy or --baseline-only
 REPORT_FILES = ("report.json", "report.csv", "report.png")
 FLOQUET_CHOICES = ("baseline", "all", "none")
@@ -179,7 +178,7 @@ def make_jobs(args: argparse.Namespace):
     from bridgewalk_env.envs.config import load_env_config
     from bridgewalk_env.envs.vector_kernel import OBS_BASE, OBS_PRIVILEGED
 
-    run_dirs = args.runs or (pretrained_runs() if shipped(args) else [])
+    run_dirs = args.runs or (pretrained_runs(PRETRAINED) if shipped(args) else [])
     if shipped(args) and not run_dirs:
         raise ValueError(f"no shipped policies: {str(PRETRAINED)!r} holds no run directory ppo_s<seed>")
     runs = check_runs(run_dirs) if run_dirs else []

@@ -23,20 +23,14 @@ from .evaluation import LearnedController
 from .factory import ALGOS
 
 __all__ = ["load_controller", "vecnormalize_path_for", "model_algo", "training_env_kwargs", "RunInfo",
-           "check_run_dir", "check_runs", "CallablePolicy", "import_policy", "PRETRAINED_DIR", "PRETRAINED_MODEL",
-           "pretrained_runs"]
-
-#: the shipped policies: one run directory of ``train.py`` per training seed, ``ppo_s<seed>``
-#: (``python train.py --algo ppo --seeds 0 1 2 3 4``), and their ``report.json``
-PRETRAINED_DIR = Path(__file__).resolve().parents[1] / "pretrained"
-#: the default run's policy (seed 0: what ``python train.py --algo ppo`` makes), for the
-#: places that take one model (``load_controller(PRETRAINED_MODEL)``)
-PRETRAINED_MODEL = PRETRAINED_DIR / "ppo_s0" / "best_model.zip"
+           "check_run_dir", "check_runs", "CallablePolicy", "import_policy", "pretrained_runs"]
 
 
-def pretrained_runs() -> list[Path]:
-    """The shipped run directories ``pretrained/ppo_s<seed>``, by seed."""
-    runs = [p for p in PRETRAINED_DIR.glob("ppo_s*") if p.is_dir() and p.name[5:].isdigit()]
+def pretrained_runs(directory: str | Path) -> list[Path]:
+    """The shipped run directories ``<directory>/ppo_s<seed>`` (``pretrained/`` of the checkout:
+    one ``train.py`` run directory per training seed, made by ``python train.py --algo ppo
+    --seeds 0 1 2 3 4``), by seed. Seed 0's ``best_model.zip`` is the default run's policy."""
+    runs = [p for p in Path(directory).glob("ppo_s*") if p.is_dir() and p.name[5:].isdigit()]
     return sorted(runs, key=lambda p: int(p.name[5:]))
 
 

@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-MODEL = ROOT / "pretrained" / "ppo_s0" / "best_model.zip"  # agents.loading.PRETRAINED_MODEL
+MODEL = ROOT / "pretrained" / "ppo_s0" / "best_model.zip"  # seed 0: the default run's policy
 PROTOCOL_KEYS = ("critical_compliance_ci95", "critical_f1", "critical_f1_ci95", "ci_method", "n_seeds", "censored",
                  "seeds")
 

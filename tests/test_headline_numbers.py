@@ -170,7 +170,7 @@ def test_the_report_is_the_default_evaluation_of_the_shipped_policy(report):
         defaults.threshold)
     from agents.loading import pretrained_runs
 
-    shipped = [str((run / "best_model.zip").relative_to(ROOT)) for run in pretrained_runs()]
+    shipped = [str((run / "best_model.zip").relative_to(ROOT)) for run in pretrained_runs(ROOT / "pretrained")]
     assert len(shipped) >= 5
     assert [j["source"] for j in report["metadata"]["jobs"] if j["kind"] == "model"] == shipped
     assert set(report["controllers"]) == set(CONTROLLERS)

@@ -108,10 +108,10 @@ def record() -> dict:
     # evaluation
     from agents.baseline import BaselinePolicy
     from agents.evaluation import run_episodes
-    from agents.loading import PRETRAINED_MODEL, load_controller
+    from agents.loading import load_controller
     from agents.stepmap import controller_floquet
 
-    learned = load_controller(PRETRAINED_MODEL)
+    learned = load_controller("pretrained/ppo_s0/best_model.zip")
     for name, ctl in (("learned", learned), ("baseline", BaselinePolicy())):
         res = run_episodes(ctl, [1.0, 100.0, 500.0], 4)
         out[f"eval/{name}"] = [_plain(r.to_dict()) for r in res]

@@ -4,9 +4,10 @@ from pathlib import Path
 
 from agents.baseline import BaselinePolicy
 from agents.evaluation import run_episodes, success_rate
-from agents.loading import PRETRAINED_MODEL, load_controller
+from agents.loading import load_controller
 
 ROOT = Path(__file__).resolve().parents[2]
+PRETRAINED_MODEL = ROOT / "pretrained" / "ppo_s0" / "best_model.zip"  # seed 0: the default run's policy
 
 
 def test_shipped_policy_crosses_a_soft_deck_where_the_baseline_falls():
@@ -31,8 +32,9 @@ def test_the_shipped_seeds_meet_the_protocols_acceptance():
 
     report = json.loads((ROOT / "pretrained" / "report.json").read_text())
     base, ppo = report["controllers"]["baseline"], report["controllers"]["ppo"]
-    assert ppo["n_seeds"] == len(ppo["runs"]) == len(pretrained_runs()) >= 5
-    assert sorted(r["seed"] for r in ppo["runs"]) == [int(p.name[5:]) for p in pretrained_runs()]
+    runs = pretrained_runs(ROOT / "pretrained")
+    assert ppo["n_seeds"] == len(ppo["runs"]) == len(runs) >= 5
+    assert sorted(r["seed"] for r in ppo["runs"]) == [int(p.name[5:]) for p in runs]
     assert ppo["critical_compliance_ci95"][0] > base["critical_compliance_ci95"][1]
     assert ppo["critical_compliance"] >= 2.0 * base["critical_compliance"]
     assert ppo["critical_f1_ci95"][1] < base["critical_f1_ci95"][0]  # softer deck, lower f1

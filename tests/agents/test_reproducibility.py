@@ -7,10 +7,9 @@ import torch
 
 from pathlib import Path
 
-from agents.loading import PRETRAINED_MODEL
 from agents.training import TrainArgs, train
 
-MODEL = str(PRETRAINED_MODEL)
+MODEL = str(Path(__file__).resolve().parents[2] / "pretrained" / "ppo_s0" / "best_model.zip")
 
 TINY = {"n_steps": 64, "batch_size": 64, "n_epochs": 2, "eval": {"compliances": []}, "checkpoint_freq": 10_000}
 
