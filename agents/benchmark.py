@@ -139,8 +139,9 @@ controller whose success rate sits just above the 90 % threshold on the stiff br
 (19 of 20 episodes) has such a wide interval: 20 episodes cannot tell 95 % from 90 %.
 
 **Status.** PPO: the five shipped seeds, `pretrained/ppo_s0` … `pretrained/ppo_s4`
-(`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the heel-pad walker
-of 2026-12-17; seed 0 is the default run), evaluated by `python evaluate.py`. SAC and TD3 are
+(`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the normal walker
+without the ripple of 2026-12-18, plan q9; seed 0 is the default run), evaluated by
+`python evaluate.py`. SAC and TD3 are
 still to run: `train.py --algo sac --seeds 0 1 2 3 4` (and `td3`) at the default budget, then
 `evaluate.py --runs runs/sac_s* --out results/sac` (and `td3`) and `python -m agents.benchmark`,
 which reads those reports when they exist.

@@ -83,8 +83,8 @@ class LearnedController:
         A batch ``(n, obs_dim)`` with ``deterministic=True`` takes a short path: the policy's
         own ``_predict`` under ``torch.no_grad`` and SB3's output step (clip, or unscale a
         squashed action), the same arithmetic as ``model.predict`` to the last bit (tested)
-        without its per-call checks and recursive ``set_training_mode`` (a third of an
-        evaluation step's time at the bisection's 20 walkers). Anything else goes through
+        without its per-call checks and recursive ``set_training_mode`` (at the bisection's 20
+        walkers: the policy's share of a step 18 % → 10 %). Anything else goes through
         ``model.predict``.
         """
         obs = self.normalize(np.asarray(observation))

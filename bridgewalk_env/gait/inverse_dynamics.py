@@ -72,8 +72,9 @@ def without_squeeze(body: HumanBody, q, grf, u) -> tuple[np.ndarray, np.ndarray]
 
     Under inverse dynamics (rigid, prescribed joints) the two planted feet push against each
     other through their pads: antisymmetric horizontal forces that move no torso but need
-    opposed hip torques (the shipped normal plan: up to −220 N m at the stance hip), which a
-    closed loop that lifts the trailing foot a little early leaves unopposed. Here, wherever
+    opposed hip torques (the q7 normal plan: its table spanned −233…163 N m at the hip), which
+    a closed loop that lifts the trailing foot a little early leaves unopposed (q7: −220 N m
+    spikes at the stance hip). Here, wherever
     both feet carry load, the loaded points' forces are shared out again: the horizontal
     total in proportion to each point's vertical force (every point's force then points
     along the resultant: no internal force between the feet), then the least correction
@@ -101,16 +102,13 @@ def without_squeeze(body: HumanBody, q, grf, u) -> tuple[np.ndarray, np.ndarray]
     grf : (n, 4, 2) array
         The point forces they belong to, N.
     """
-    from ..human.body import CONTACT_POINTS
-
     q, grf, u = np.asarray(q, dtype=float), np.asarray(grf, dtype=float), np.asarray(u, dtype=float)
     out, f_out = u.copy(), grf.copy()
     loaded = grf[:, :, 1] > LOADED_POINT
     both = (loaded[:, 0] | loaded[:, 1]) & (loaded[:, 2] | loaded[:, 3])
     for i in np.flatnonzero(both):
         on = np.flatnonzero(loaded[i])
-        jac = np.stack([body.point_state(q[i], np.zeros(9), CONTACT_POINTS[c][1], body.tree.contact_local[c])[2]
-                        for c in on])  # (L, 2, 9)
+        jac = body.contact_point_jacobians(q[i])[on]  # (L, 2, 9)
         fy = grf[i, on, 1]
         target = np.zeros((on.size, 2))
         target[:, 0] = fy / fy.sum() * grf[i, :, 0].sum() - grf[i, on, 0]

@@ -324,8 +324,9 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     t : (n + 1,) array
         s, uniform.
     q : (n + 1, 9) array
-    grf_points : (n, 4, 2) array
-        Force of the surface on each contact point over each step, N.
+    grf_points : (n, 4, 2) or (n, 2, 2) array
+        Force of the surface on each contact point over each step, N; or on each foot (the
+        points summed, as a walk's recorded trajectory holds it).
     weight : float
         N.
     step_time, footsteps
@@ -343,7 +344,7 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     dt = t[1] - t[0]
     w = max(1, int(round(mean_window / dt)))
     n = int(round(footsteps * step_time / dt)) // w * w
-    feet = g[:n].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy)
+    feet = g[:n].reshape(-1, 2, 2, 2).sum(axis=2) if g.shape[1] == 4 else g[:n]  # (n, foot, Fx/Fy)
     feet = feet.reshape(-1, w, 2, 2).mean(axis=1)
     loaded = feet_loaded(feet, weight)
     extra = 0
@@ -411,8 +412,9 @@ def cop_backward_travel(t, pos, grf_points, weight: float, step_time: float, foo
         s, uniform.
     pos : (n + 1, 4, 2) array
         Contact-point positions (heel_r, toe_r, heel_l, toe_l) × (x, y), m.
-    grf_points : (n, 4, 2) array
-        Force of the surface on each contact point over each step, N.
+    grf_points : (n, 4, 2) or (n, 2, 2) array
+        Force of the surface on each contact point over each step, N; or on each foot (the
+        points summed, as a walk's recorded trajectory holds it).
     weight : float
         N.
     step_time, footsteps

@@ -252,11 +252,25 @@ class HumanBody:
 
     def contact_point_states(self, q, qd) -> tuple[np.ndarray, np.ndarray]:
         """Positions and velocities of the contact points (heel_r, toe_r, heel_l, toe_l), (4, 2) each."""
-        pos = np.empty((4, 2))
-        vel = np.empty((4, 2))
-        for c, (_, seg, _) in enumerate(CONTACT_POINTS):
-            pos[c], vel[c], _ = self.point_state(q, qd, seg, self.tree.contact_local[c])
+        pos, vel, _ = self._contact_points(q, qd)
         return pos, vel
+
+    def contact_point_jacobians(self, q) -> np.ndarray:
+        """∂p/∂q of the contact points (heel_r, toe_r, heel_l, toe_l), shape (4, 2, 9)."""
+        return self._contact_points(q, np.zeros(9))[2]
+
+    def _contact_points(self, q, qd) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`point_state` of every contact point from one kinematics evaluation."""
+        q, qd = _as_vector("q", q, 9), _as_vector("qd", qd, 9)
+        w = self._kin(q, qd)
+        pos, vel, jac = np.empty((4, 2)), np.empty((4, 2)), np.empty((4, 2, 9))
+        for c, (_, seg, _) in enumerate(CONTACT_POINTS):
+            lx, ly = self.tree.contact_local[c]
+            x, y, vx, vy = K.point_kinematics(SEGMENTS.index(seg), lx, ly, w["phi"], w["phid"], w["pos"], w["vel"],
+                                              w["J"], self.tree.anc, jac[c])
+            pos[c] = x, y
+            vel[c] = vx, vy
+        return pos, vel, jac
 
     # ------------------------------------------------------------------ dynamics
     def mass_matrix(self, q) -> np.ndarray:

@@ -176,11 +176,8 @@ def test_the_normal_plans_last_polish_lowered_its_closed_loop_term(body):
     tr = out["trajectory"]
     per = int(round(plan.step_time / sim.ctrl_dt))
     k0, n = cl["skip"] * per, (cl["footsteps"] - cl["skip"] - 1) * per
-    feet = tr["grf"][k0:k0 + n]
-    g = np.zeros((len(feet), 4, 2))
-    g[:, 0], g[:, 2] = feet[:, 0], feet[:, 1]
     nm = load_normative()
-    m = plan_load_measures(tr["t"][k0:k0 + n + 1] - tr["t"][k0], tr["q"][k0:k0 + n + 1], g, body.weight,
+    m = plan_load_measures(tr["t"][k0:k0 + n + 1] - tr["t"][k0], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n], body.weight,
                            plan.step_time, cl["footsteps"] - cl["skip"] - 1, reference=(nm.stance_percent, nm.force_mean))
     assert m["extra_maxima"] == 0.0
     # the polish walked the tune's gains; the config holds them to 4 decimals (1e-6 BW here)

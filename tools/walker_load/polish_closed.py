@@ -59,9 +59,7 @@ def closed_loop(plan, body, gains, normative):
     per = int(round(plan.step_time / sim.ctrl_dt))
     k0 = SKIP * per
     n = (FOOTSTEPS - SKIP - 1) * per
-    t, q, feet = tr["t"][k0:k0 + n + 1], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n]  # per foot (n, 2, 2)
-    g = np.zeros((len(feet), 4, 2))
-    g[:, 0], g[:, 2] = feet[:, 0], feet[:, 1]  # plan_load_measures sums each foot's two points
+    t, q, g = tr["t"][k0:k0 + n + 1], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n]  # per foot (n, 2, 2)
     m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
                            reference=(normative.stance_percent, normative.force_mean))
     term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
