@@ -51,6 +51,18 @@ def write_json(path: str | Path, data: Any) -> None:
         tmp.write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
 
 
+def read_json(path: str | Path, what: str) -> Any:
+    """The JSON content of ``path``; a missing file raises ``FileNotFoundError`` and a corrupt
+    one ``ValueError``, both naming ``what`` (e.g. "gait file") and the path."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"{what} {p} is missing")
+    try:
+        return json.loads(p.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ValueError(f"{what} {p} is corrupt: {exc}") from None
+
+
 def save_npz(path: str | Path, **arrays: np.ndarray) -> None:
     """``numpy.savez_compressed``, atomically."""
     with atomic_path(path, suffix=".npz") as tmp:

@@ -37,14 +37,16 @@ torso term is explicit, fine while Kd_t·h is small against the torso's inertia)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from ..config import check_nonnegative, check_positive, check_range, default_config_path, from_mapping, load_yaml
+from ..human.similarity import Similarity
 
-__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains", "FEEDFORWARD_DOUBLE_SUPPORT"]
+__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains", "interpolate_gains",
+           "FEEDFORWARD_DOUBLE_SUPPORT"]
 
 
 @dataclass(frozen=True)
@@ -121,6 +123,22 @@ class BaselineGains:
         if self.feedforward_from not in range(7):
             raise ValueError(f"feedforward_from must be an integer in [0, 6] (footsteps skipped), got {self.feedforward_from!r}")
 
+    def scaled(self, similarity: Similarity) -> "BaselineGains":
+        """The gains of a dynamically similar walker (:class:`~bridgewalk_env.human.similarity.Similarity`):
+        Kp, torque limits and K_t ·μλ (N·m/rad), Kd and D_t ·μλ√λ (N·m·s/rad), the swing
+        foot-placement gain c_v /√λ (rad per m/s); the rest are dimensionless."""
+        if similarity.identity:
+            return self
+
+        def joints(j: JointGains, factor: float) -> JointGains:
+            return JointGains(j.hip * factor, j.knee * factor, j.ankle * factor)
+
+        s, b = similarity, self.balance
+        balance = replace(b, torso_kp=b.torso_kp * s.torque, torso_kd=b.torso_kd * s.rotational_damping,
+                          swing_velocity_gain=b.swing_velocity_gain / s.velocity)
+        return replace(self, kp=joints(self.kp, s.torque), kd=joints(self.kd, s.rotational_damping),
+                       torque_limit=joints(self.torque_limit, s.torque), balance=balance)
+
     def kernel_array(self, speed: float) -> np.ndarray:
         """The (4, 6) ``gains`` array of :func:`bridgewalk_env.sim.walk.walk`."""
         g = np.zeros((4, 6))
@@ -130,6 +148,40 @@ class BaselineGains:
         g[3, :6] = [self.balance.torso_kp, self.balance.torso_kd, self.balance.swing_velocity_gain, speed,
                     1.0 if self.balance.plan_torso else 0.0, self.balance.double_support_lead]
         return g
+
+
+def interpolate_gains(gains: list[BaselineGains], weights: list[float]) -> BaselineGains:
+    """Σ w_i gains_i of the gains of one body's family anchors (:mod:`bridgewalk_env.gait.family`):
+    every gain and limit linearly; the switches (``plan_torso``, ``feedforward_from``,
+    ``feedforward_double_support``) must agree. One set with weight 1 is returned itself.
+
+    Raises
+    ------
+    ValueError
+        Different lengths, or anchors whose switches differ (named).
+    """
+    if len(gains) != len(weights) or not gains:
+        raise ValueError(f"gains and weights must be non-empty and of equal length, got {len(gains)} and {len(weights)}")
+    if len(gains) == 1 and weights[0] == 1.0:
+        return gains[0]
+    first = gains[0]
+    for g in gains[1:]:
+        for name, a, b in (("balance.plan_torso", first.balance.plan_torso, g.balance.plan_torso),
+                           ("feedforward_from", first.feedforward_from, g.feedforward_from),
+                           ("feedforward_double_support", first.feedforward_double_support,
+                            g.feedforward_double_support)):
+            if a != b:
+                raise ValueError(f"family anchors' gains differ in {name} ({a!r} and {b!r}); they cannot be interpolated")
+
+    def mix(get):
+        return float(sum(w * get(g) for w, g in zip(weights, gains)))
+
+    def joints(field: str) -> JointGains:
+        return JointGains(*(mix(lambda g, j=j: getattr(getattr(g, field), j)) for j in ("hip", "knee", "ankle")))
+
+    balance = replace(first.balance, **{k: mix(lambda g, k=k: getattr(g.balance, k))
+                                        for k in ("torso_kp", "torso_kd", "swing_velocity_gain", "double_support_lead")})
+    return replace(first, kp=joints("kp"), kd=joints("kd"), torque_limit=joints("torque_limit"), balance=balance)
 
 
 def load_baseline_gains(gait: str, path: str | Path | None = None) -> BaselineGains:

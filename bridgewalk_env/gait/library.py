@@ -7,11 +7,10 @@ Loading checks the format and version and names the file in every error.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
-from ..io import write_json
+from ..io import read_json, write_json
 from . import GAITS
 from .spline import GaitPlan
 
@@ -55,12 +54,7 @@ def load_gait(name_or_path: str | Path) -> GaitPlan:
     p = Path(name_or_path)
     if p.suffix != ".json":
         p = gait_path(check_gait(str(name_or_path), files=True))
-    if not p.is_file():
-        raise FileNotFoundError(f"gait file {p} is missing")
-    try:
-        data = json.loads(p.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"gait file {p} is corrupt: {exc}") from None
+    data = read_json(p, "gait file")
     if not isinstance(data, dict) or data.get("format") != GAIT_FORMAT:
         raise ValueError(f"gait file {p} is not a {GAIT_FORMAT} file")
     if data.get("version") != GAIT_VERSION:

@@ -18,6 +18,10 @@ import numpy as np
 from numba import njit
 from scipy.interpolate import CubicSpline
 
+from ..config import check_positive
+from ..human.anthropometry import ContactParameters
+from ..human.similarity import Similarity
+
 __all__ = ["GaitPlan", "plan_eval", "TORSO_STATE"]
 
 #: the initial torso state that completes a plan: y2 (m), φ2 (rad), ẋ2, ẏ2 (m/s), φ̇2 (rad/s)
@@ -127,6 +131,37 @@ class GaitPlan:
     def parameters(self) -> np.ndarray:
         """The flat vector of :meth:`with_parameters`."""
         return np.concatenate([self.points.ravel(), self.torso])
+
+    # ------------------------------------------------------------ similarity
+    def scaled(self, similarity: Similarity, pace_ratio: float = 1.0) -> "GaitPlan":
+        """The plan of a dynamically similar walker (:class:`~bridgewalk_env.human.similarity.Similarity`):
+        the same joint angles at the same stride phases, the footstep T·√λ and a·λ, the torso
+        height ·λ, speeds ·√λ and pitch rate /√λ; the record's foot model scaled as the body's
+        contact law is (:meth:`Similarity.contact`), so that :func:`~.library.check_foot_model`
+        accepts it on the scaled body.
+
+        ``pace_ratio`` r > 0 then walks it r times faster (T / r, rates · r, the same angles and
+        step length): the family's way to reach a pace just off its anchors
+        (:mod:`bridgewalk_env.gait.family`). μ = λ = r = 1 returns the plan itself.
+        """
+        r = check_positive("pace_ratio", pace_ratio)
+        if similarity.identity and r == 1.0:
+            return self
+        y, phi, xd, yd, phid = self.torso
+        torso = np.array([y * similarity.length, phi, xd * similarity.velocity * r, yd * similarity.velocity * r,
+                          phid * similarity.rate * r])
+        meta = dict(self.meta)
+        record = dict(meta.get("optimisation", {}))
+        if "foot_model" in record:
+            fm = dict(record["foot_model"])
+            c = similarity.contact(ContactParameters(fm["stiffness"], fm["damping"], fm["friction"],
+                                                     fm["slip_velocity"], fm["hunt_crossley"]))
+            fm.update(stiffness=c.stiffness, damping=c.damping, slip_velocity=c.slip_velocity,
+                      hunt_crossley=c.hunt_crossley)
+            record["foot_model"] = fm
+            meta["optimisation"] = record
+        return replace(self, step_time=self.step_time * similarity.time / r,
+                       step_length=self.step_length * similarity.length, torso=torso, meta=meta)
 
     # ------------------------------------------------------------ (de)serialise
     def to_dict(self) -> dict[str, Any]:

@@ -22,6 +22,7 @@ from ..dynamics import integrator as K
 from ..control.law import CTRL_STATE_SIZE
 from ..dynamics.body_sim import DEFAULT_DT
 from ..dynamics.events import LOAD_FRACTION, MIN_SWING_TIME, fall_reason, foot_lands
+from .pedestrian import pedestrian_walker
 from .walk import walk
 
 __all__ = ["WalkSimulator", "GaitEvents", "DEFAULT_CTRL_DT", "PERTURB_JOINT_DEG", "PERTURB_TORSO_SPEED"]
@@ -46,7 +47,9 @@ def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0,
     k + 2 (:attr:`BaselineGains.feedforward_from`): the start's transient is past, so the
     table has no jump where the footsteps meet. Row j is always stride phase j / n of the
     plan clock: for odd k the stride starts with footstep k + 2 (footstep k + 1 is the
-    second half of its stride).
+    second half of its stride). A footstep T that is no whole number of ``dt`` (a
+    pedestrian's pace) is sampled at T / round(T / dt) instead, so that rows stay stride
+    phases.
 
     ``double_support``: ``"pads"`` the torques with the feet's forces as the inverse
     dynamics' pads share them, ``"load"`` without the feet's squeeze
@@ -56,13 +59,17 @@ def feedforward_table(plan: GaitPlan, body: HumanBody, dt: float, skip: int = 0,
     if double_support not in FEEDFORWARD_DOUBLE_SUPPORT:
         raise ValueError(f"double_support must be one of {', '.join(FEEDFORWARD_DOUBLE_SUPPORT)}, got "
                          f"{double_support!r}")
+    n = int(round(plan.step_time / dt))  # samples per footstep
+    if n < 1:
+        raise ValueError(f"dt ({dt} s) must not exceed the plan's footstep ({plan.step_time} s)")
+    if abs(n * dt - plan.step_time) > 1e-9 * dt:  # a footstep of no whole number of dt (a
+        dt = plan.step_time / n                   # pedestrian's pace): n samples of T / n
     sim = simulate_plan(plan, body, skip + 2.0 if skip else 1.0, dt)  # footsteps to simulate
     if sim["status"] != 0:
         raise FloatingPointError(f"inverse dynamics of gait {plan.name!r} failed (status {sim['status']})")
     if double_support == "load":
         sim["u"], _ = without_squeeze(body, sim["q"][:-1], sim["grf"], sim["u"])
     if skip:
-        n = int(round(plan.step_time / dt))
         rows = slice(skip * n, (skip + 2) * n)
         torso = np.column_stack([sim["q"][rows, 2], sim["qd"][rows, 2]])
         table = np.hstack([sim["u"][rows, :3], torso])
@@ -113,11 +120,23 @@ class WalkSimulator:
         Physics substep and control step, s; ctrl_dt a whole number of substeps.
     approach : float
         With a bridge: the torso starts this far before the first deck node, m (>= 0).
+    pedestrian : Pedestrian or mapping, optional
+        Who walks: ``{"mass": kg, "height": m, "pace": Hz}`` (each optional,
+        :class:`~bridgewalk_env.human.pedestrian.Pedestrian`); body, plan and gains then come
+        from the gait family (:func:`~.pedestrian.pedestrian_walker`), so ``gait`` must be a
+        shipped gait's name and ``body`` and ``gains`` not given. None: the shipped body
+        (and ``pedestrian`` reads None).
     """
 
     def __init__(self, gait: str | GaitPlan = "normal", body: HumanBody | None = None,
                  gains: BaselineGains | None = None, bridge=None, dt: float = DEFAULT_DT,
-                 ctrl_dt: float = DEFAULT_CTRL_DT, approach: float = 1.1):
+                 ctrl_dt: float = DEFAULT_CTRL_DT, approach: float = 1.1, pedestrian=None):
+        self.pedestrian = None
+        if pedestrian is not None:
+            if not isinstance(gait, str) or body is not None or gains is not None:
+                raise ValueError("pedestrian= builds the body, plan and gains from the gait family: give a shipped "
+                                 "gait's name and no body or gains")
+            self.pedestrian, body, gait, gains = pedestrian_walker(pedestrian, gait)
         self.body = body or HumanBody.default()
         self.plan = gait if isinstance(gait, GaitPlan) else load_gait(gait)
         check_foot_model(self.plan, self.body)
@@ -298,4 +317,5 @@ class WalkSimulator:
             "cadence": cadence,  # heel strikes per minute
             "speed": float((self.q[0] - self._x_start) / self.t) if self.t > 0 else 0.0,
             "time": self.t,
+            **({"pedestrian": self.pedestrian.to_dict()} if self.pedestrian is not None else {}),
         }
