@@ -1,6 +1,7 @@
 """The `bridgewalk simulate` and `bridgewalk gait` commands (in process)."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -47,6 +48,28 @@ def test_simulate_refuses_bad_input_and_overwrites(capsys, tmp_path):
     assert target.read_bytes() == b"keep"
     code, _, err = run(capsys, "simulate", "--ground", "bridge", "--compliance", "-1", "--steps", "1")
     assert code == 2 and "compliance" in err
+
+
+def test_simulate_walks_a_pedestrian_and_reports_it(capsys):
+    code, out, _ = run(capsys, "simulate", "--mass", "90", "--height", "1.70", "--steps", "8", "--json")
+    assert code == 0
+    summary = json.loads(out)
+    ped = summary["pedestrian"]
+    assert ped["mass"] == 90.0 and ped["height"] == 1.7
+    assert summary["cadence"] / 60 == pytest.approx(ped["pace"], rel=0.03)
+    code, out, _ = run(capsys, "simulate", "--steps", "2", "--json")
+    assert json.loads(out)["pedestrian"] == {"mass": 75.0, "height": 1.8, "pace": pytest.approx(1.78, abs=0.01)}
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("--mass", "200"), r"pedestrian.mass \(kg\) must lie in \[45.0, 120.0\]"),
+    (("--height", "nan"), "pedestrian.height"),
+    (("--pace", "2.35"), "outside the normal gait family: at this height it walks"),
+    (("--gait", "stand", "--pace", "2.0"), "--pace needs a walking gait")])
+def test_simulate_refuses_a_bad_pedestrian(capsys, argv, message):
+    code, _, err = run(capsys, "simulate", "--steps", "2", *argv)
+    assert code == 2
+    assert re.search(message, err), err
 
 
 def test_stand_demo(capsys):

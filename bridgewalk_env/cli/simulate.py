@@ -1,7 +1,8 @@
 """``bridgewalk simulate``: walk with the baseline controller and print a summary.
 
 ``--gait normal|legs-together`` walks ``--steps`` footsteps with the spline + PD baseline
-(eq. 13 + balance terms); ``--gait stand`` holds quiet standing by joint PD.
+(eq. 13 + balance terms); ``--gait stand`` holds quiet standing by joint PD. ``--mass
+--height --pace`` choose the pedestrian (docs/pedestrians.md); the summary reports it.
 """
 
 from __future__ import annotations
@@ -25,6 +26,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--compliance", type=float, metavar="C", help="with --ground bridge: compliance c > 0 (stiffness K/c)")
     group.add_argument("--first-frequency", type=float, metavar="F", help="with --ground bridge: first vertical frequency, Hz")
+    parser.add_argument("--mass", type=float, metavar="KG", help="the pedestrian's body mass, kg (45-120; default 75)")
+    parser.add_argument("--height", type=float, metavar="M", help="the pedestrian's height, m (1.50-2.00; default 1.80)")
+    parser.add_argument("--pace", type=float, metavar="HZ",
+                        help="the pedestrian's pace, heel strikes per second (1.5-2.4 and walkable by the gait "
+                             "family at that height; default: the shipped gait's Froude pace; docs/pedestrians.md)")
     parser.add_argument("--steps", type=int, default=30, metavar="N", help="footsteps to walk (default 30)")
     parser.add_argument("--duration", type=float, default=3.0, metavar="S", help="with --gait stand: simulated time, s")
     parser.add_argument("--seed", type=int, default=0, help="seed of the start perturbation (with --perturb)")
@@ -44,6 +50,14 @@ def _outputs(args) -> list[Path]:
     return out
 
 
+def _pedestrian(args):
+    """The pedestrian of ``--mass --height --pace`` (each optional), validated."""
+    from bridgewalk_env.human.pedestrian import Pedestrian
+
+    given = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
+    return Pedestrian.from_mapping(given)
+
+
 def _stand(args):
     import numpy as np
 
@@ -54,7 +68,10 @@ def _stand(args):
         raise ValueError(f"--duration must be > 0, got {args.duration}")
     if args.ground != "rigid":
         raise ValueError("--gait stand runs on rigid ground only")
-    body = HumanBody.default()
+    if args.pace is not None:
+        raise ValueError("--pace needs a walking gait (--gait normal or legs-together)")
+    pedestrian = _pedestrian(args)
+    body = pedestrian.body()
     sim = BodySimulator(body)
     q0 = body.standing_q(penetration=body.weight / (4 * body.config.contact.stiffness))
     qd0 = np.zeros(9)
@@ -67,7 +84,7 @@ def _stand(args):
     reason = str(traj.pop("fall_reason"))
     summary = {"steps_completed": 0, "fell": bool(reason), "fall_reason": reason or None, "step_length_mean": None,
                "cadence": None, "speed": float((traj["q"][-1, 0] - traj["q"][0, 0]) / max(traj["t"][-1], 1e-12)),
-               "time": float(traj["t"][-1])}
+               "time": float(traj["t"][-1]), "pedestrian": pedestrian.to_dict()}
     return body, summary, traj
 
 
@@ -77,13 +94,15 @@ def _walk(args):
 
     if args.steps < 1:
         raise ValueError(f"--steps must be >= 1, got {args.steps}")
+    pedestrian = _pedestrian(args)
     if args.ground == "bridge":
         compliance = 1.0 if args.compliance is None else args.compliance
-        sim = ManBridgeSimulator(args.gait, compliance=compliance, first_frequency=args.first_frequency)
+        sim = ManBridgeSimulator(args.gait, compliance=compliance, first_frequency=args.first_frequency,
+                                 pedestrian=pedestrian)
     elif args.compliance is not None or args.first_frequency is not None:
         raise ValueError("--compliance and --first-frequency need --ground bridge")
     else:
-        sim = WalkSimulator(args.gait)
+        sim = WalkSimulator(args.gait, pedestrian=pedestrian)
     sim.reset(seed=args.seed, perturb=args.perturb)
     out = sim.run(args.steps, record=True)
     traj = out.pop("trajectory")
