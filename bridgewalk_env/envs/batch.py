@@ -142,7 +142,7 @@ class WalkerBatch:
         self.config = config
         self.bridge = nominal_bridge()
         self.sim = WalkSimulator(config.gait, body=body, bridge=self.bridge, dt=config.dt,
-                                 ctrl_dt=config.ctrl_dt, approach=config.approach)
+                                 ctrl_dt=config.ctrl_dt, approach=config.approach, pedestrian=config.pedestrian)
         sim = self.sim
         self.body = sim.body
         self.ctrl_dt = sim.ctrl_dt

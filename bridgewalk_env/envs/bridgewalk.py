@@ -44,8 +44,11 @@ def step_info(batch: WalkerBatch, i: int) -> dict[str, Any]:
 
 def reset_info(batch: WalkerBatch, i: int) -> dict[str, Any]:
     """The reset info of walker i."""
-    return {"x_position": float(batch.q[i, 0]), "compliance": float(batch.compliance[i]),
+    info = {"x_position": float(batch.q[i, 0]), "compliance": float(batch.compliance[i]),
             "first_frequency": float(batch.first_frequency[i])}
+    if batch.sim.pedestrian is not None:
+        info["pedestrian"] = batch.sim.pedestrian.to_dict()
+    return info
 
 
 class BridgeWalkEnv(gym.Env):
@@ -212,7 +215,8 @@ class BridgeWalkEnv(gym.Env):
 
     ## Info
 
-    reset: ``compliance``, ``first_frequency`` (Hz), ``x_position`` (m). step: also the
+    reset: ``compliance``, ``first_frequency`` (Hz), ``x_position`` (m), and with a
+    ``pedestrian`` its mass, height and pace (``pedestrian``). step: also the
     ``reward_<name>`` terms, ``x_velocity`` (Δx / ctrl_dt, m/s), ``is_success`` and
     ``fell`` (a fall or non-finite state ended the episode).
 
@@ -232,6 +236,7 @@ class BridgeWalkEnv(gym.Env):
     | ``reward`` | mapping | see Rewards | term weights |
     | ``residual_fraction`` | 6 floats | 0.3 each | residual limit / joint-torque limit |
     | ``perturb`` | bool | True | seeded start perturbation |
+    | ``pedestrian`` | mapping | None | ``mass`` (kg), ``height`` (m), ``pace`` (Hz): who walks (``docs/pedestrians.md``); None the shipped 75 kg, 1.80 m |
     | ``gait``, ``dt``, ``ctrl_dt``, ``approach``, ``success_margin``, ``render`` | | see YAML | |
 
     ``metadata["render_fps"] = 1 / ctrl_dt`` (100). The vector entry point

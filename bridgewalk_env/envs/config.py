@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..bridge.compliance import COMPLIANCE_RANGE, first_frequency_range, nominal_bridge
+from ..human.pedestrian import Pedestrian
 from ..config import (ConfigError, check_nonnegative, check_positive, check_range, config_mapping, from_mapping,
                       to_mapping)
 
@@ -107,6 +108,10 @@ class EnvConfig:
     """True: the action is a residual on the baseline's torque; False: the whole joint
     torque (a_k x torque limit_k, no baseline torque)."""
     residual_fraction: tuple[float, ...] = (0.3,) * 6
+    pedestrian: dict[str, float] | None = None
+    """Who walks: ``{"mass": kg, "height": m, "pace": Hz}`` (each optional;
+    :class:`~bridgewalk_env.human.pedestrian.Pedestrian`, docs/pedestrians.md), the same in
+    every episode; None: the shipped 75-kg, 1.80-m walker."""
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
     render: RenderConfig = field(default_factory=RenderConfig)
@@ -119,6 +124,8 @@ class EnvConfig:
         for name, allowed in (("force_units", FORCE_UNITS), ("observation", OBSERVATIONS)):
             if getattr(self, name) not in allowed:
                 raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
+        if self.pedestrian is not None:
+            Pedestrian.from_mapping(self.pedestrian)  # ranges and keys, before anything is built
         if len(self.residual_fraction) != 6:
             raise ConfigError(f"residual_fraction must have 6 entries, got {len(self.residual_fraction)}")
         for k, f in enumerate(self.residual_fraction):

@@ -23,6 +23,11 @@ residual: true          # true: the action is a residual on the baseline torque 
 # Order hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l.
 residual_fraction: [0.3, 0.3, 0.3, 0.3, 0.3, 0.3]   # -
 
+# Who walks, in every episode: {mass: kg, height: m, pace: Hz}, each optional (45-120 kg,
+# 1.50-2.00 m, 1.5-2.4 Hz walkable by the gait family at that height; docs/pedestrians.md).
+# null: the shipped 75-kg, 1.80-m walker (bit for bit the same as {mass: 75, height: 1.8}).
+pedestrian: null
+
 # Bridge drawn per episode. parameter: compliance (c, -) or first_frequency (f1, Hz);
 # distribution: log_uniform or uniform over [low, high].
 # Default: log-uniform compliance from the nominal bridge (c = 1, f1 = 10.09 Hz) to c = 1000

@@ -172,3 +172,29 @@ def test_sb3_vec_env_passes_dict_observations_and_terminal_observations():
     term = infos[i]["terminal_observation"]
     assert isinstance(term, dict) and term["torso"].shape == (5,)
     assert not np.array_equal(term["torso"], obs["torso"][i])  # the last state, not the reset one
+
+
+def test_a_pedestrian_walks_the_env_and_is_reported():
+    ped = {"mass": 90.0, "height": 1.70}
+    env = gym.make("BridgeWalk-v0", pedestrian=ped)
+    _, info = env.reset(seed=3)
+    assert info["pedestrian"]["mass"] == 90.0 and info["pedestrian"]["height"] == 1.70
+    inner = env.unwrapped
+    assert inner.sim.body.config.body_mass == 90.0
+    # the residual limit scales with the pedestrian's joint-torque limits (m g L)
+    ref = BridgeWalkEnv()
+    assert inner.residual_limit[0] == pytest.approx(ref.residual_limit[0] * (90 / 75) * (1.70 / 1.80))
+    obs, _ = _run(inner, actions=np.zeros((30, 6)))
+    assert len(obs) == 31 and np.all(np.isfinite(obs))
+    # the reference pedestrian is the default env bit for bit
+    a, _ = _run(BridgeWalkEnv(pedestrian={"mass": 75.0, "height": 1.80}))
+    b, _ = _run(ref)
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))
+
+
+@pytest.mark.parametrize("ped, message", [({"mass": 300}, r"pedestrian.mass \(kg\) must lie in"),
+                                          ({"weight": 80}, "unknown pedestrian key"),
+                                          ({"pace": 2.4}, "outside the normal gait family")])
+def test_bad_pedestrians_are_refused_at_make(ped, message):
+    with pytest.raises(ValueError, match=message):
+        gym.make("BridgeWalk-v0", pedestrian=ped)
