@@ -73,6 +73,11 @@ def parser() -> argparse.ArgumentParser:
                    help=f"also evaluate the bridges with f1 = k f_p, k = 1..N (default: {d.pacing_resonances}; "
                         "0: the log grid alone)")
     p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
+    p.add_argument("--mass", type=float, metavar="KG", help="walk this pedestrian: body mass, kg (45-120)")
+    p.add_argument("--height", type=float, metavar="M", help="walk this pedestrian: height, m (1.50-2.00)")
+    p.add_argument("--pace", type=float, metavar="HZ",
+                   help="walk this pedestrian: pace, Hz (1.5-2.4, walkable by the gait family at that height; "
+                        "docs/pedestrians.md). With any of the three the report goes to results/evaluation by default")
     p.add_argument("--floquet", choices=FLOQUET_CHOICES, default="baseline",
                    help="whose Floquet multiplier (rigid ground, agents.stepmap) to compute: the baseline's (default), "
                         "every controller's (~10 s each; a learned policy's is not resolved at float32 observations, "
@@ -91,6 +96,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:  # refused before anything heavy is imported or loaded
         check_counts(args)
+        pedestrian(args)
         output_dir(args, check_output_dir)
     except ValueError as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
@@ -191,6 +197,8 @@ def make_jobs(args: argparse.Namespace):
         if runs and kw != env_kwargs:
             raise ValueError(f"--model {model_path} was trained on env_kwargs {kw}, the --runs on {env_kwargs}")
         env_kwargs = kw
+    if pedestrian(args):  # the policies (trained on the runs' walker) walk this pedestrian instead
+        env_kwargs = {**env_kwargs, "pedestrian": pedestrian(args)}
     privileged = bool(load_env_config(None, **env_kwargs).privileged)
     learned_floquet = args.floquet == "all"
     jobs = [Job("baseline", "baseline", privileged=privileged)]
@@ -220,6 +228,16 @@ def load_controller_checked(run, privileged: bool) -> None:
         raise ValueError(f"--runs {str(run.path)!r}: {exc}") from None
 
 
+def pedestrian(args: argparse.Namespace) -> dict:
+    """The pedestrian of --mass --height --pace (the keys given), validated; {} for none."""
+    given = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
+    if given:
+        from bridgewalk_env.human.pedestrian import Pedestrian
+
+        Pedestrian.from_mapping(given)
+    return given
+
+
 def shipped(args: argparse.Namespace) -> bool:
     """No --model, --runs, --policy or --baseline-only: the shipped policies are evaluated."""
     return not (args.model or args.baseline_only or args.runs or args.policy)
@@ -232,7 +250,7 @@ def output_dir(args: argparse.Namespace, prepare_output_dir) -> Path:
     --overwrite) and nothing but the report files is ever written or replaced.
     """
     if args.out is None:
-        args.out = str(PRETRAINED) if shipped(args) else DEFAULT_OUT
+        args.out = str(PRETRAINED) if shipped(args) and not pedestrian(args) else DEFAULT_OUT
     out = Path(args.out)
     if out.resolve() == PRETRAINED:
         existing = [f for f in REPORT_FILES if (out / f).exists()]

@@ -35,6 +35,7 @@ from bridgewalk_env.envs.batch import WalkerBatch, draw_episode
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 from bridgewalk_env.gait.library import load_gait
+from bridgewalk_env.sim.pedestrian import pedestrian_walker
 
 __all__ = ["Controller", "LearnedController", "EpisodeResult", "act", "run_episodes", "success_rate",
            "summarise_compliance", "MarginSettings", "resonance_compliances", "stability_margin", "NOMINAL_COMPLIANCE"]
@@ -337,10 +338,12 @@ class MarginSettings:
             raise ValueError(f"rigid_compliance must lie in (0, c_min = {self.c_min}), got {self.rigid_compliance}")
 
 
-def resonance_compliances(gait: str, n: int) -> list[float]:
+def resonance_compliances(gait: str, n: int, pedestrian: dict[str, float] | None = None) -> list[float]:
     """Compliances of the bridges whose first frequency is k f_p, k = 1..n, f_p = 1 / step_time
-    of ``gait``'s plan (:meth:`~bridgewalk_env.bridge.Bridge.with_first_frequency`)."""
-    f_p = 1.0 / load_gait(gait).step_time
+    of ``gait``'s plan (:meth:`~bridgewalk_env.bridge.Bridge.with_first_frequency`), of the
+    ``pedestrian``'s plan if given (:func:`~bridgewalk_env.sim.pedestrian.pedestrian_walker`)."""
+    plan = load_gait(gait) if pedestrian is None else pedestrian_walker(pedestrian, gait)[2]
+    f_p = 1.0 / plan.step_time
     return [nominal_bridge().with_first_frequency(k * f_p).compliance for k in range(1, int(n) + 1)]
 
 
@@ -363,7 +366,8 @@ def stability_margin(controller: Controller, settings: MarginSettings | None = N
     """
     s = settings or MarginSettings()
     kw = dict(env_kwargs=env_kwargs, max_episode_steps=s.max_episode_steps, with_mos=s.with_mos, seed=s.seed)
-    resonances = resonance_compliances(load_env_config(None, **(env_kwargs or {})).gait, s.pacing_resonances)
+    config = load_env_config(None, **(env_kwargs or {}))
+    resonances = resonance_compliances(config.gait, s.pacing_resonances, config.pedestrian)
     grid = search_grid(s.c_min, s.c_max, s.n_grid, resonances)
     cache: dict[float, list[EpisodeResult]] = {}
     extra = [s.rigid_compliance] + ([NOMINAL_COMPLIANCE] if NOMINAL_COMPLIANCE not in grid else [])

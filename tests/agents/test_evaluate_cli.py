@@ -81,6 +81,35 @@ def test_bad_settings_are_refused(tmp_path):
     assert not (tmp_path / "x").exists()
 
 
+def test_a_pedestrian_is_evaluated_and_a_bad_one_refused(tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("evaluate_cli", ROOT / "evaluate.py")
+    evaluate = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(evaluate)
+    args = evaluate.parser().parse_args(["--baseline-only", "--mass", "90", "--height", "1.70"])
+    jobs, env_kwargs, _ = evaluate.make_jobs(args)
+    assert env_kwargs == {"pedestrian": {"mass": 90.0, "height": 1.70}} and [j.name for j in jobs] == ["baseline"]
+    args = evaluate.parser().parse_args(["--mass", "90"])  # the shipped policies on another walker
+    assert Path(evaluate.output_dir(args, lambda p, overwrite=False: p)) != evaluate.PRETRAINED  # never the shipped report
+    p = subprocess.run([sys.executable, str(ROOT / "evaluate.py"), "--baseline-only", "--out", str(tmp_path / "x"),
+                        "--height", "2.5"], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert p.returncode == 2 and "pedestrian.height (m) must lie in [1.5, 2.0]" in p.stderr
+    assert not (tmp_path / "x").exists()
+
+
+def test_the_resonances_of_a_pedestrian_are_at_its_own_pace():
+    from agents.evaluation import resonance_compliances
+    from bridgewalk_env.bridge.compliance import nominal_bridge
+    from bridgewalk_env.sim.pedestrian import pedestrian_walker
+
+    ped = {"mass": 60.0, "height": 1.60}
+    c = resonance_compliances("normal", 2, ped)
+    f_p = 1.0 / pedestrian_walker(ped)[2].step_time
+    assert nominal_bridge().with_compliance(c[0]).first_frequency == pytest.approx(f_p, rel=1e-6)
+    assert c[0] != resonance_compliances("normal", 1)[0]
+
+
 @pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
 def test_algorithm_is_read_from_the_zip(tmp_path, algo):
     from agents.factory import load_hyperparams, make_model, make_vec_env
