@@ -343,7 +343,7 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     t, q, g = (np.asarray(a, dtype=float) for a in (t, q, grf_points))
     dt = t[1] - t[0]
     w = max(1, int(round(mean_window / dt)))
-    n = int(round(footsteps * step_time / dt)) // w * w
+    n = min(int(round(footsteps * step_time / dt)), g.shape[0], t.shape[0] - 1) // w * w  # whole windows
     feet = g[:n].reshape(-1, 2, 2, 2).sum(axis=2) if g.shape[1] == 4 else g[:n]  # (n, foot, Fx/Fy)
     feet = feet.reshape(-1, w, 2, 2).mean(axis=1)
     loaded = feet_loaded(feet, weight)
@@ -360,10 +360,9 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     tm = t[:n:w]
     fit = fit_harmonics(tm, feet[:, :, 1].sum(axis=1), 1.0 / step_time, 5, weight=weight)
     dlf_excess = float(sum(max(0.0, a - DLF_MAX) for a in fit.alpha[1:4]))
-    per = int(round(step_time / dt))
     devs, bumps = [], 0
-    for k in range(footsteps):
-        y = q[k * per:(k + 1) * per + 1, 1]
+    for k in range(footsteps):  # footstep k: samples round(k T / dt) to round((k + 1) T / dt)
+        y = q[int(round(k * step_time / dt)):int(round((k + 1) * step_time / dt)) + 1, 1]
         r = float(np.ptp(y))
         devs.append(max(0.0, BOB_RANGE[0] - r, r - BOB_RANGE[1]))
         pk, _ = find_peaks(y, prominence=BOB_PROMINENCE)

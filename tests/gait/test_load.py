@@ -188,6 +188,20 @@ def test_plan_load_measures_of_a_known_walk():
     assert m2["bob_deviation"] == pytest.approx(0.01, abs=1e-4)
 
 
+def test_plan_load_measures_of_a_footstep_of_no_whole_number_of_samples():
+    """A pedestrian's footstep (here 0.6125 s on 10-ms samples) judged over a record cut to
+    whole samples: the measures are those of the same walk at a whole-sample footstep."""
+    from bridgewalk_env.gait.load import plan_load_measures
+
+    T = 0.6125
+    t, q, g = _points_record(stance=0.62, stride_time=2 * T, n_strides=3, bob=0.04, dt=1e-2)
+    k = int(3 * T / 1e-2)  # three footsteps, rounded down: the record is one sample short of 3 T
+    m = plan_load_measures(t[:k + 1], q[:k + 1], g[:k], W, T, 3)
+    ref = plan_load_measures(*_points_record(stance=0.62, stride_time=1.2, n_strides=3, bob=0.04, dt=1e-2), W, 0.6, 3)
+    assert m["stance_fraction"] == pytest.approx(ref["stance_fraction"], abs=0.02)
+    assert m["bob_deviation"] == pytest.approx(0.0, abs=1e-4) and m["extra_bumps"] == 0.0
+
+
 def _rolling_record(share):
     """The synthetic walk with each foot's force split heel / toe as 1 − share(u) / share(u)
     over its stance (u in [0, 1]); heel at x = 0 and toe at x = 0.2 m, still."""

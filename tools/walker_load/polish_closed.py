@@ -56,9 +56,8 @@ def closed_loop(plan, body, gains, normative):
     if out["steps_completed"] < FOOTSTEPS:
         return FALL, {"steps": float(out["steps_completed"])}
     tr = out["trajectory"]
-    per = int(round(plan.step_time / sim.ctrl_dt))
-    k0 = SKIP * per
-    n = (FOOTSTEPS - SKIP - 1) * per
+    k0 = int(round(SKIP * plan.step_time / sim.ctrl_dt))
+    n = int(round((FOOTSTEPS - SKIP - 1) * plan.step_time / sim.ctrl_dt))
     t, q, g = tr["t"][k0:k0 + n + 1], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n]  # per foot (n, 2, 2)
     m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
                            reference=(normative.stance_percent, normative.force_mean))
