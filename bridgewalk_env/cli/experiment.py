@@ -26,6 +26,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, help="seed recorded in the metadata and used for a perturbed start "
                         "(with --perturb); default: the config's")
     parser.add_argument("--perturb", action="store_true", help="perturb the start (joints ±2 deg, torso ±0.05 m/s)")
+    parser.add_argument("--mass", type=float, metavar="KG", help="the pedestrian who walks: body mass, kg (45-120)")
+    parser.add_argument("--height", type=float, metavar="M", help="the pedestrian: height, m (1.50-2.00)")
+    parser.add_argument("--pace", type=float, metavar="HZ", help="the pedestrian: pace, Hz (1.5-2.4, walkable by "
+                        "the gait family at that height for every gait run; docs/pedestrians.md)")
     parser.add_argument("--config", metavar="YAML", help="experiment config (default configs/experiments/default.yaml)")
     parser.add_argument("--overwrite", action="store_true", help="replace results in existing output folders")
 
@@ -43,9 +47,24 @@ def run(args: argparse.Namespace) -> int:
         changes["seed"] = int(args.seed)
     if args.perturb:
         changes["perturb"] = True
+    pedestrian = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
+    if pedestrian:
+        changes["pedestrian"] = pedestrian
     if changes:
         cfg = dataclasses.replace(cfg, **changes)
     names = NAMES if args.name == "all" else (args.name,)
+    if cfg.pedestrian is not None:  # a pace some gait run here cannot walk is refused before anything runs
+        from bridgewalk_env.gait.family import GaitFamily
+        from bridgewalk_env.human.pedestrian import Pedestrian
+
+        per_gait = ("fig12", "fig13", "fig14", "comparison")
+        walked = set((args.gait,) if args.gait else cfg.gaits) if set(per_gait) & set(names) else set()
+        if "fig10" in names:
+            walked.add("legs-together")
+        if "fig11" in names:
+            walked.add("normal")
+        for g in sorted(walked):
+            GaitFamily.load(g).locate(Pedestrian.from_mapping(cfg.pedestrian))
     root = Path(args.out)
     for n in names:  # refuse before running anything
         d = root / n

@@ -23,6 +23,7 @@ from ..bridge.compliance import check_compliance
 from ..config import ConfigError, check_positive, load_config, to_mapping
 from ..gait import GAITS
 from ..gait.harmonics import detect_pacing_frequency, fit_harmonics
+from ..human.pedestrian import Pedestrian
 from ..sim.crossing import Crossing, CrossingSettings
 
 __all__ = [
@@ -119,6 +120,9 @@ class ExperimentConfig:
     """Perturb the start (joints ±2°, torso velocity ±0.05 m/s); off = nominal start."""
     gaits: tuple[str, ...] = GAITS
     """Gaits of fig12, fig13, fig14 and comparison (fig10 is legs-together, fig11 normal)."""
+    pedestrian: dict[str, float] | None = None
+    """Who walks every experiment: ``{"mass": kg, "height": m, "pace": Hz}`` (each optional;
+    docs/pedestrians.md); None: the shipped 75-kg, 1.80-m walker."""
     crossing: CrossingSettings = field(default_factory=CrossingSettings)
     figures: FigureSettings = field(default_factory=FigureSettings)
     fig12: Fig12Settings = field(default_factory=Fig12Settings)
@@ -133,6 +137,8 @@ class ExperimentConfig:
             raise ConfigError("gaits must not be empty")
         for c in self.fig12.compliances:
             check_compliance(c, "fig12.compliances")
+        if self.pedestrian is not None:
+            Pedestrian.from_mapping(self.pedestrian)
 
     def to_dict(self) -> dict[str, Any]:
         return to_mapping(self)

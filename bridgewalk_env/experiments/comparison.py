@@ -59,7 +59,7 @@ def run(config: ExperimentConfig, out: Path, gaits=None) -> dict[str, Any]:
     fig, axes = figure(1, len(gaits), figsize=(7.5 * len(gaits), 5.0), squeeze=False)
     for j, gait in enumerate(gaits):
         ax = axes[0, j]
-        sim = make_simulator(gait, nominal, s)
+        sim = make_simulator(gait, nominal, s, config.pedestrian)
         base = run_crossing(sim, s, seed=config.seed, perturb=config.perturb)
         base_rep = crossing_report(base, s)
         fit = base_rep["grf_harmonics"]

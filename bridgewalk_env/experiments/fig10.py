@@ -27,7 +27,7 @@ def gait_on_bridge(name: str, gait: str, config: ExperimentConfig, out: Path, ti
     """Cross the nominal bridge with ``gait``; write ``{name}_sticks.png``,
     ``{name}_response.png`` and ``{name}.json`` into ``out``; return the results."""
     bridge = make_bridge(1.0)
-    sim = make_simulator(gait, bridge, config.crossing)
+    sim = make_simulator(gait, bridge, config.crossing, config.pedestrian)
     cr = run_crossing(sim, config.crossing, seed=config.seed, perturb=config.perturb)
     report = crossing_report(cr, config.crossing)
     fs = config.figures

@@ -53,7 +53,7 @@ def run(config: ExperimentConfig, out: Path, gaits=None) -> dict[str, Any]:
     for j, gait in enumerate(gaits):
         nominal = make_bridge(1.0)
         distance = s.approach + nominal.span
-        sim = make_simulator(gait, None, s)
+        sim = make_simulator(gait, None, s, config.pedestrian)
         rigid = run_crossing(sim, s, x0=0.0, end_x=distance, seed=config.seed, perturb=config.perturb)
         per = {"rigid": rigid.summary, "bridges": []}
         ax[0, j].plot(rigid.t, rigid.q[:, 1], "k", lw=1.2, label="rigid ground")

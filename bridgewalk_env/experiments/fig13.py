@@ -47,7 +47,7 @@ class CrossingPredicate:
 
     def __init__(self, gait: str, config: ExperimentConfig):
         self.config = config
-        self.sim = make_simulator(gait, make_bridge(1.0), config.crossing)
+        self.sim = make_simulator(gait, make_bridge(1.0), config.crossing, config.pedestrian)
         self.runs: dict[float, dict[str, Any]] = {}
 
     def run(self, c: float, record: bool = False):

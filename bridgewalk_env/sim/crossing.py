@@ -73,11 +73,13 @@ class CrossingSettings:
 
 
 
-def make_simulator(gait: str, bridge, settings: CrossingSettings | None = None):
-    """A :class:`WalkSimulator` for ``gait`` on ``bridge`` (None: rigid) with ``settings``."""
+def make_simulator(gait: str, bridge, settings: CrossingSettings | None = None, pedestrian=None):
+    """A :class:`WalkSimulator` for ``gait`` on ``bridge`` (None: rigid) with ``settings``,
+    walked by ``pedestrian`` (a mapping or :class:`~bridgewalk_env.human.pedestrian.Pedestrian`;
+    None: the shipped walker)."""
     check_gait(gait)
     s = settings or CrossingSettings()
-    return WalkSimulator(gait, bridge=bridge, dt=s.dt, ctrl_dt=s.ctrl_dt, approach=s.approach)
+    return WalkSimulator(gait, bridge=bridge, dt=s.dt, ctrl_dt=s.ctrl_dt, approach=s.approach, pedestrian=pedestrian)
 
 
 def modal_acceleration(sim, pos: np.ndarray | None = None) -> np.ndarray:

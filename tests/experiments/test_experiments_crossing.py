@@ -150,3 +150,26 @@ def test_cli_refuses_to_overwrite(tmp_path):
 def test_normal_gait_crosses_the_default_bridge():
     s = make_simulator("normal", make_bridge(1.0))
     assert run_crossing(s, record=False).crossed
+
+
+def test_an_experiment_walks_a_pedestrian_and_records_it(tmp_path, capsys):
+    import json
+
+    from bridgewalk_env.cli import main
+
+    assert main(["experiment", "fig11", "--mass", "100", "--height", "1.70", "--out", str(tmp_path)]) == 0
+    data = json.loads((tmp_path / "fig11" / "fig11.json").read_text())
+    assert data["metadata"]["config"]["pedestrian"] == {"mass": 100.0, "height": 1.70}
+    assert data["result"]["crossed"]
+
+
+@pytest.mark.parametrize("argv, message", [(("fig11", "--mass", "20"), r"pedestrian.mass \(kg\) must lie in"),
+                                           (("fig10", "--pace", "1.9"), "outside the legs-together gait family")])
+def test_an_experiment_refuses_a_bad_pedestrian_before_it_runs(tmp_path, capsys, argv, message):
+    import re
+
+    from bridgewalk_env.cli import main
+
+    code = main(["experiment", *argv, "--out", str(tmp_path / "x")])
+    assert code == 2 and re.search(message, capsys.readouterr().err)
+    assert not (tmp_path / "x").exists()
