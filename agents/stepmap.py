@@ -147,8 +147,8 @@ class _Loop:
     def height(self, i: int) -> float:
         """Lowest right-foot contact point of walker i above the surface under it, m."""
         b = self.b
-        sh = b._shared
-        return foot_clearance(b.body, b.q[i], b.eta[i], b.etad[i], (sh[7], sh[8], sh[9]))
+        sh = b.deck
+        return foot_clearance(b.body, b.q[i], b.eta[i], b.etad[i], sh)
 
     def step(self, mask: np.ndarray) -> None:
         from bridgewalk_env.envs import vector_kernel as VK
@@ -285,8 +285,8 @@ def controller_floquet(controller=None, compliance: float | None = None, gait: s
     mem_eps = np.zeros(d, dtype=bool)
     j_modes = 18
     if not rigid:
-        sh = b._shared
-        eta_s = mode_scale(sh[7], sh[8], sh[9], bridge.omega, b.body.weight)
+        sh = b.deck
+        eta_s = mode_scale(*sh, bridge.omega, b.body.weight)
         scale[j_modes:j_modes + n_modes] = eta_s
         scale[j_modes + n_modes:j_modes + 2 * n_modes] = eta_s * bridge.omega
     j_mem = j_modes + (0 if rigid else 2 * n_modes)

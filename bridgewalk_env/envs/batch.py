@@ -17,6 +17,7 @@ from ..bridge.compliance import nominal_bridge, scaled
 from ..control.law import CTRL_STATE_SIZE
 from ..dynamics.events import FALL_HIP_FRACTION, FALL_PITCH
 from ..sim.simulator import WalkSimulator
+from ..sim.walker_models import WalkerModels
 from . import vector_kernel as VK
 from .config import EnvConfig
 
@@ -150,18 +151,17 @@ class WalkerBatch:
         self.speed = sim.speed
         self.torque_limit = sim.gains.torque_limit.per_joint()
         self.residual = bool(config.residual)
-        if self.residual:
-            self.res_limit = np.asarray(config.residual_fraction, dtype=float) * self.torque_limit
-        else:
-            self.res_limit = self.torque_limit.copy()  # the action is the whole torque, a x limit
+        self.res_limit = self._residual_limit(sim)
         self.start_x = sim.start_x
         self.deck_end = sim.deck_end
         self.success_x = self.deck_end + config.success_margin
         kd = sim.kdata
         n_modes = kd.omega.shape[0]
-        uff, gains = (sim.uff, sim.gain_array) if self.residual else full_torque_law(sim.uff, sim.gain_array)
-        self._shared = (sim.dt, sim.breaks, sim.coefs, sim.plan.step_time, uff, gains,
-                        sim.touchdowns, kd.deck_x0, kd.deck_dx, kd.deck_phi, sim.body.tree, sim.work)
+        #: who each walker is (plan, gains, body), stacked for the kernel; all the template at first
+        self.models = WalkerModels(n, sim, None if self.residual else full_torque_law)
+        self.res_limits = np.repeat(self.res_limit[None], n, axis=0)
+        #: the deck's geometry (x0, dx, mode shapes), common to every walker's bridge
+        self.deck = (kd.deck_x0, kd.deck_dx, kd.deck_phi)
         self.q = np.zeros((n, 9))
         self.qd = np.zeros((n, 9))
         self.clock = np.zeros((n, 1))
@@ -176,10 +176,7 @@ class WalkerBatch:
         self.compliance = np.ones(n)
         self.first_frequency = np.full(n, self.bridge.first_frequency)
         self.t = np.zeros(n)
-        rw = config.reward
-        self.par = np.array([self.speed * self.ctrl_dt, rw.progress_cap, rw.progress, rw.upright, rw.alive,
-                             rw.effort, rw.tracking, rw.success, self.success_x,
-                             FALL_HIP_FRACTION * self.body.config.leg_length, FALL_PITCH])
+        self.par = np.repeat(self._par(sim)[None], n, axis=0)
         self.privileged = bool(config.privileged)
         self.obs_dim = VK.OBS_PRIVILEGED if self.privileged else VK.OBS_BASE
         self.obs = np.zeros((n, self.obs_dim), dtype=np.float32)
@@ -192,6 +189,31 @@ class WalkerBatch:
             self.start(i, 1.0, 0)
         self.observe(np.ones(n, dtype=bool))
 
+    def _residual_limit(self, sim) -> np.ndarray:
+        """(6,) N·m: the residual limit, or with ``residual: false`` the torque limit (a × limit)."""
+        limit = sim.gains.torque_limit.per_joint()
+        if self.residual:
+            return np.asarray(self.config.residual_fraction, dtype=float) * limit
+        return limit.copy()
+
+    def _par(self, sim) -> np.ndarray:
+        """The kernel's ``par`` row of a walker (:data:`~.vector_kernel.PAR`)."""
+        rw = self.config.reward
+        return np.array([sim.speed * self.ctrl_dt, rw.progress_cap, rw.progress, rw.upright, rw.alive,
+                         rw.effort, rw.tracking, rw.success, self.success_x,
+                         FALL_HIP_FRACTION * sim.body.config.leg_length, FALL_PITCH])
+
+    def set_walker(self, i: int, sim) -> None:
+        """Walker i is now the walker of ``sim`` (a pedestrian: plan, gains, body, residual
+        limits, planned speed, fall height); its start comes from ``sim`` at :meth:`start`."""
+        self.models.set(i, sim)
+        self.res_limits[i] = self._residual_limit(sim)
+        self.par[i] = self._par(sim)
+
+    def simulator(self, i: int):
+        """Walker i's :class:`WalkSimulator` (its plan, gains and body)."""
+        return self.models.simulators[i]
+
     # ------------------------------------------------------------------ episodes
     def start(self, i: int, compliance: float, seed: int) -> None:
         """Put walker i at the (seeded) start on a bridge of ``compliance``; call :meth:`observe` next."""
@@ -201,9 +223,10 @@ class WalkerBatch:
         self.B_d[i] = kd.B_d
         self.compliance[i] = bridge.compliance
         self.first_frequency[i] = bridge.first_frequency
-        self.sim.reset(seed=seed, perturb=self.config.perturb)
-        self.q[i] = self.sim.q
-        self.qd[i] = self.sim.qd
+        sim = self.models.simulators[i]
+        sim.reset(seed=seed, perturb=self.config.perturb)
+        self.q[i] = sim.q
+        self.qd[i] = sim.qd
         self.clock[i] = 0.0
         self.ctrl_state[i] = 0.0
         self.eta[i] = 0.0
@@ -220,22 +243,21 @@ class WalkerBatch:
         self.t[mask] += self.ctrl_dt
 
     def _call(self, mask, n_sub, action) -> None:
-        VK.step_batch(mask, n_sub, action, self.res_limit, self.q, self.qd, self.clock, self.ctrl_state,
-                      self.eta, self.etad, self.A_d, self.B_d, self.grf, self.u, self.deck_y, *self._shared,
-                      self.compliance, self.par, self.privileged, self.obs, self.terms, self.reward, self.dx,
-                      self.status)
+        VK.step_batch(mask, n_sub, action, self.res_limits, self.q, self.qd, self.clock, self.ctrl_state,
+                      self.eta, self.etad, self.A_d, self.B_d, self.grf, self.u, self.deck_y,
+                      *self.models.kernel_args(), *self.deck, self.sim.work, self.compliance, self.par,
+                      self.privileged, self.obs, self.terms, self.reward, self.dx, self.status)
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         # pickling drops the read-only flag of the shared mode shapes; restore it so the
         # kernel runs the same compiled specialisation as before
-        self._shared[9].setflags(write=False)
+        self.deck[2].setflags(write=False)
 
     # ------------------------------------------------------------------ views
     def deck_profile(self, i: int) -> tuple[np.ndarray, np.ndarray]:
         """Deck nodes' x and vertical displacement (m) of walker i's bridge now."""
-        kd = self._shared
-        deck_x0, deck_dx, deck_phi = kd[7], kd[8], kd[9]
+        deck_x0, deck_dx, deck_phi = self.deck
         x = deck_x0 + deck_dx * np.arange(deck_phi.shape[0])
         return x, deck_phi[:, 1, :] @ self.eta[i]
 

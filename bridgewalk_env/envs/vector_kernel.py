@@ -19,7 +19,7 @@ from numba import njit
 
 from ..bridge.kernels import deck_surface
 from ..gait.spline import plan_eval
-from ..human.kernels import point_kinematics
+from ..human.kernels import model_row, point_kinematics
 from ..dynamics.events import STANDING, fall_code
 from ..dynamics.integrator import OK
 from ..sim.walk import walk
@@ -60,8 +60,8 @@ def _put(out, k, v):
 
 @njit(cache=True)
 def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, etad, A_d, B_d, grf, u_mean,
-               deck_y, dt, breaks, coefs, step_time, uff, gains, touchdowns, deck_x0, deck_dx, deck_phi, m, w,
-               compliance, par, privileged, obs, terms, reward, dx, status):
+               deck_y, dt, breaks, coefs, step_time, uff, uff_rows, gains, touchdowns, bodies, deck_x0, deck_dx,
+               deck_phi, w, compliance, par, privileged, obs, terms, reward, dx, status):
     """Advance the selected walkers by ``n_sub`` substeps; observe and score them.
 
     ``n_sub = 0`` only observes (the observation after a reset).
@@ -73,16 +73,23 @@ def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, et
     n_sub : int
     action : (n, 6) array
         Normalised residuals; clipped to [-1, 1] here, times ``res_limit`` N·m.
-    res_limit : (6,) array
+    res_limit : (n, 6) array
     q, qd, clock, foot_timer, eta, etad, grf, u_mean, deck_y : (n, ...) arrays
         Per-walker arguments of :func:`walk`, updated in place. On a failed physics
         step every state array of that walker is restored to its value before the step.
     A_d, B_d : (n, n_modes, 2, 2), (n, n_modes, 2) arrays
         Per-walker bridge discretisation.
-    dt, breaks, coefs, step_time, uff, gains, touchdowns, deck_x0, deck_dx, deck_phi, m, w
-        Shared arguments of :func:`walk`.
+    dt : float
+        Substep, s (common).
+    breaks, coefs, step_time, uff, uff_rows, gains, touchdowns, bodies
+        Per-walker arguments of :func:`walk`, stacked (:class:`~bridgewalk_env.sim.walker_models.WalkerModels`):
+        walker i's plan ``breaks[i], coefs[i], step_time[i]``, feed-forward table
+        ``uff[i, :uff_rows[i]]``, ``gains[i]``, ``touchdowns[i]`` and body
+        ``model_row(bodies, i)``.
+    deck_x0, deck_dx, deck_phi, w
+        Shared arguments of :func:`walk`: the deck's geometry, the scratch workspace.
     compliance : (n,) array
-    par : (len(PAR),) array
+    par : (n, len(PAR)) array
     privileged : bool
     obs : (n, OBS_BASE or OBS_PRIVILEGED) float32 array, written
         Left as it was for a walker whose physics step failed.
@@ -109,20 +116,23 @@ def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, et
         a2 = 0.0
         for j in range(6):
             a = min(max(action[i, j], -1.0), 1.0)
-            res[j] = a * res_limit[j]
+            res[j] = a * res_limit[i, j]
             a2 += a * a
+        m = model_row(bodies, i)
+        st_i = step_time[i]
         q0[:] = q[i]
         qd0[:] = qd[i]
         clock0 = clock[i, 0]
         ft0[:] = foot_timer[i]
         eta0[:] = eta[i]
         etad0[:] = etad[i]
-        st = walk(q[i], qd[i], clock[i], n_sub, dt, breaks, coefs, step_time, uff, gains, res, touchdowns,
-                  foot_timer[i], deck_x0, deck_dx, deck_phi, A_d[i], B_d[i], eta[i], etad[i], m, w,
+        st = walk(q[i], qd[i], clock[i], n_sub, dt, breaks[i], coefs[i], st_i, uff[i, :uff_rows[i]], gains[i], res,
+                  touchdowns[i], foot_timer[i], deck_x0, deck_dx, deck_phi, A_d[i], B_d[i], eta[i], etad[i], m, w,
                   grf[i], u_mean[i], deck_y[i])
+        p = par[i]
         for k in range(N_TERMS):
             terms[i, k] = 0.0
-        terms[i, 3] = -par[_WE] * a2 / 6.0
+        terms[i, 3] = -p[_WE] * a2 / 6.0
         if st != OK:
             # roll back: the walker stays at its last finite state, the observation repeats
             q[i] = q0
@@ -139,9 +149,9 @@ def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, et
             continue
         # the one fall test (dynamics.events; w holds the kinematics of the new q)
         hip = point_kinematics(0, m.pp[1, 0], m.pp[1, 1], w.phi, w.phid, w.pos, w.vel, w.J, m.anc, w.jrow)
-        if fall_code(hip[1], q[i, 2], par[_FALL_HIP], par[_FALL_PITCH]) != STANDING:
+        if fall_code(hip[1], q[i, 2], p[_FALL_HIP], p[_FALL_PITCH]) != STANDING:
             status[i] = FELL
-        elif q[i, 0] > par[_SUCCESS_X]:
+        elif q[i, 0] > p[_SUCCESS_X]:
             status[i] = SUCCESS
         else:
             status[i] = RUNNING
@@ -155,10 +165,10 @@ def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, et
         for j in range(6):
             _put(o, 5 + j, q[i, 3 + j])
             _put(o, 11 + j, qd[i, 3 + j])
-        phase = 2.0 * math.pi * clock[i, 0] / (2.0 * step_time)
+        phase = 2.0 * math.pi * clock[i, 0] / (2.0 * st_i)
         o[17] = math.sin(phase)
         o[18] = math.cos(phase)
-        plan_eval(clock[i, 0], breaks, coefs, step_time, psi, psid, psidd)
+        plan_eval(clock[i, 0], breaks[i], coefs[i], st_i, psi, psid, psidd)
         e2 = 0.0
         for j in range(6):
             e = q[i, 3 + j] - psi[j]
@@ -178,11 +188,11 @@ def step_batch(mask, n_sub, action, res_limit, q, qd, clock, foot_timer, eta, et
         # reward terms
         d = q[i, 0] - q0[0]
         dx[i] = d
-        terms[i, 0] = par[_WP] * min(d / par[_STEP_DIST], par[_CAP])
-        terms[i, 1] = -par[_WU] * q[i, 2] * q[i, 2]
-        terms[i, 2] = par[_WA] if status[i] == RUNNING else 0.0
-        terms[i, 4] = -par[_WT] * e2 / 6.0
-        terms[i, 5] = par[_WS] if status[i] == SUCCESS else 0.0
+        terms[i, 0] = p[_WP] * min(d / p[_STEP_DIST], p[_CAP])
+        terms[i, 1] = -p[_WU] * q[i, 2] * q[i, 2]
+        terms[i, 2] = p[_WA] if status[i] == RUNNING else 0.0
+        terms[i, 4] = -p[_WT] * e2 / 6.0
+        terms[i, 5] = p[_WS] if status[i] == SUCCESS else 0.0
         r = 0.0
         for k in range(N_TERMS):
             r += terms[i, k]

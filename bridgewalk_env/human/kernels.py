@@ -59,6 +59,28 @@ class BodyModel(NamedTuple):
     n_cols: np.ndarray  # (7,) int64: how many of them
 
 
+def stack_models(models) -> BodyModel:
+    """n body models as one :class:`BodyModel` of stacked fields: each array field gains a
+    leading axis of n, each float field becomes an (n,) array (for per-walker models in one
+    compiled call; :func:`model_row` takes walker i's back out)."""
+    return BodyModel(*(np.ascontiguousarray(np.stack([np.asarray(getattr(m, f)) for m in models]))
+                       for f in BodyModel._fields))
+
+
+def set_model_row(stack: BodyModel, i: int, model: BodyModel) -> None:
+    """Write ``model`` into row i of a :func:`stack_models` stack, in place."""
+    for f in BodyModel._fields:
+        getattr(stack, f)[i] = getattr(model, f)
+
+
+@njit(cache=True)
+def model_row(stack, i):
+    """Walker i's :class:`BodyModel` out of a :func:`stack_models` stack (views, no copies)."""
+    return BodyModel(stack.parent[i], stack.anc[i], stack.pp[i], stack.cp[i], stack.mass[i], stack.inertia[i],
+                     stack.contact_body[i], stack.contact_local[i], stack.gravity[i], stack.k[i], stack.b[i],
+                     stack.mu[i], stack.v0[i], stack.hc[i], stack.cols[i], stack.n_cols[i])
+
+
 def dependent_columns(anc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Columns of R that can be non-zero for each body: x2, y2 and every q with ∂φ_b/∂q ≠ 0.
 
