@@ -31,7 +31,7 @@ from bridgewalk_env.analysis.hof import margins_at_heel_strikes
 from bridgewalk_env.bridge.compliance import nominal_bridge
 from bridgewalk_env.bridge.response import midspan_velocity_row, step_mean_acceleration
 from bridgewalk_env.envs import vector_kernel as VK
-from bridgewalk_env.envs.batch import WalkerBatch, draw_episode
+from bridgewalk_env.envs.batch import WalkerBatch, draw_episode, draw_walker
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.envs.registration import MAX_EPISODE_STEPS
 from bridgewalk_env.gait.library import load_gait
@@ -194,7 +194,7 @@ def run_episodes(controller: Controller, compliances: Sequence[float], n_episode
     for i, (c, s) in enumerate(pairs):
         rng, _ = seeding.np_random(s)
         comp, sim_seed = draw_episode(rng, config, {"compliance": c})
-        batch.start(i, comp, sim_seed)
+        batch.start(i, comp, sim_seed, draw_walker(rng, config))
     active = np.ones(n, dtype=bool)
     batch.observe(active)
 

@@ -21,7 +21,8 @@ from ..sim.walker_models import WalkerModels
 from . import vector_kernel as VK
 from .config import EnvConfig
 
-__all__ = ["WalkerBatch", "draw_episode", "full_torque_law", "OBS_NAMES", "PRIVILEGED_NAMES",
+__all__ = ["WalkerBatch", "draw_episode", "draw_walker", "full_torque_law", "OBS_NAMES", "PRIVILEGED_NAMES",
+           "PEDESTRIAN_NAMES",
            "OBSERVATION_STRUCTURE", "JOINT_NAMES", "RESET_OPTIONS", "observation_layout"]
 
 JOINT_NAMES = ("hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l")
@@ -39,6 +40,8 @@ OBS_NAMES = (
 )
 PRIVILEGED_NAMES = (("deck_y_r", "m"), ("deck_y_l", "m"), ("deck_vy_r", "m/s"), ("deck_vy_l", "m/s"),
                     ("compliance", "-"))
+#: the privileged block of who walks, with ``randomization.population`` (after the bridge block)
+PEDESTRIAN_NAMES = (("pedestrian_mass", "kg"), ("pedestrian_height", "m"), ("pedestrian_pace", "Hz"))
 #: blocks of the observation in order, like Walker2d-v5's ``observation_structure``
 OBSERVATION_STRUCTURE = {"torso": 5, "joint_angles": 6, "joint_velocities": 6, "phase": 2,
                          "angle_error": 6, "velocity_error": 6, "contact_forces": 8}
@@ -46,13 +49,18 @@ OBSERVATION_STRUCTURE = {"torso": 5, "joint_angles": 6, "joint_velocities": 6, "
 RESET_OPTIONS = ("compliance", "first_frequency")
 
 
-def observation_layout(privileged: bool) -> tuple[dict[str, int], tuple[tuple[str, str], ...]]:
-    """(observation_structure, ((name, unit), ...)) of the observation with or without the bridge block."""
+def observation_layout(privileged: bool, population: bool = False) -> tuple[dict[str, int], tuple[tuple[str, str], ...]]:
+    """(observation_structure, ((name, unit), ...)) of the observation with or without the
+    bridge block (``privileged``) and, privileged with a population drawn per episode, the
+    pedestrian block after it."""
     structure = dict(OBSERVATION_STRUCTURE)
     names = OBS_NAMES
     if privileged:
         structure["bridge"] = len(PRIVILEGED_NAMES)
         names = OBS_NAMES + PRIVILEGED_NAMES
+        if population:
+            structure["pedestrian"] = len(PEDESTRIAN_NAMES)
+            names = names + PEDESTRIAN_NAMES
     return structure, names
 
 
@@ -125,6 +133,18 @@ def draw_episode(rng: np.random.Generator, config: EnvConfig, options: Mapping[s
     return float(value), seed
 
 
+def draw_walker(rng: np.random.Generator, config: EnvConfig):
+    """The episode's pedestrian from ``config.randomization.population`` (None without one),
+    drawn after :func:`draw_episode`'s numbers, its pace inside what the gait family walks at
+    its height; without a population nothing is drawn (the random stream is unchanged)."""
+    population = config.randomization.population
+    if population is None:
+        return None
+    from ..gait.family import GaitFamily
+
+    return population.draw(rng, GaitFamily.load(config.gait).pace_range)
+
+
 class WalkerBatch:
     """n walkers, each on its own bridge compliance, advanced together.
 
@@ -178,7 +198,10 @@ class WalkerBatch:
         self.t = np.zeros(n)
         self.par = np.repeat(self._par(sim)[None], n, axis=0)
         self.privileged = bool(config.privileged)
-        self.obs_dim = VK.OBS_PRIVILEGED if self.privileged else VK.OBS_BASE
+        self.population = config.randomization.population is not None
+        self.obs_dim = len(observation_layout(self.privileged, self.population)[1])
+        #: each walker's weight m g, N (the unit of ``force_units: body_weight``)
+        self.weights = np.full(n, self.body.weight)
         self.obs = np.zeros((n, self.obs_dim), dtype=np.float32)
         self.terms = np.zeros((n, len(VK.TERMS)))
         self.reward = np.zeros(n)
@@ -209,14 +232,23 @@ class WalkerBatch:
         self.models.set(i, sim)
         self.res_limits[i] = self._residual_limit(sim)
         self.par[i] = self._par(sim)
+        self.weights[i] = sim.body.weight
 
     def simulator(self, i: int):
         """Walker i's :class:`WalkSimulator` (its plan, gains and body)."""
         return self.models.simulators[i]
 
     # ------------------------------------------------------------------ episodes
-    def start(self, i: int, compliance: float, seed: int) -> None:
-        """Put walker i at the (seeded) start on a bridge of ``compliance``; call :meth:`observe` next."""
+    def start(self, i: int, compliance: float, seed: int, pedestrian=None) -> None:
+        """Put walker i at the (seeded) start on a bridge of ``compliance``, as ``pedestrian``
+        if given (:func:`draw_walker`; else as it was); call :meth:`observe` next."""
+        if pedestrian is not None:
+            c = self.config
+            self.set_walker(i, WalkSimulator(c.gait, bridge=self.bridge, dt=c.dt, ctrl_dt=c.ctrl_dt,
+                                             approach=c.approach, pedestrian=pedestrian))
+        if self.population and self.privileged:  # who walks, for the privileged observation
+            p = self.models.simulators[i].pedestrian
+            self.obs[i, VK.OBS_PRIVILEGED:] = (p.mass, p.height, p.pace) if p is not None else 0.0
         bridge = self.bridge.with_compliance(compliance)
         kd = bridge.kernel_data(self.sim.dt)
         self.A_d[i] = kd.A_d

@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium import spaces
 
 from . import vector_kernel as VK
-from .batch import WalkerBatch, draw_episode
+from .batch import WalkerBatch, draw_episode, draw_walker
 from .config import EnvConfig, load_env_config
 from .observation import ObservationFormat, observation_space
 
@@ -46,8 +46,9 @@ def reset_info(batch: WalkerBatch, i: int) -> dict[str, Any]:
     """The reset info of walker i."""
     info = {"x_position": float(batch.q[i, 0]), "compliance": float(batch.compliance[i]),
             "first_frequency": float(batch.first_frequency[i])}
-    if batch.sim.pedestrian is not None:
-        info["pedestrian"] = batch.sim.pedestrian.to_dict()
+    pedestrian = batch.simulator(i).pedestrian
+    if pedestrian is not None:
+        info["pedestrian"] = pedestrian.to_dict()
     return info
 
 
@@ -159,6 +160,14 @@ class BridgeWalkEnv(gym.Env):
     | 42  | deck vertical velocity, left foot      | -Inf | Inf | deck_vy_l | m/s  |
     | 43  | bridge compliance c                    | 0    | Inf | compliance | -   |
 
+    and with ``randomization.population`` (a walker drawn per episode) also who walks:
+
+    | Num | Observation                | Min  | Max  | Name              | Unit |
+    |-----|----------------------------|------|------|-------------------|------|
+    | 44  | the walker's body mass     | 45   | 120  | pedestrian_mass   | kg   |
+    | 45  | the walker's height        | 1.5  | 2.0  | pedestrian_height | m    |
+    | 46  | the walker's pace          | 1.5  | 2.4  | pedestrian_pace   | Hz   |
+
     The stride phase is 2π·clock / (2T) with T = 0.55 s the planned step time and the
     clock the controller's plan time (reset to the planned touchdown at each landing).
     The tracking errors are against the plan at that clock. Contact forces are the mean
@@ -216,7 +225,9 @@ class BridgeWalkEnv(gym.Env):
     ## Info
 
     reset: ``compliance``, ``first_frequency`` (Hz), ``x_position`` (m), and with a
-    ``pedestrian`` its mass, height and pace (``pedestrian``). step: also the
+    ``pedestrian`` or a ``randomization.population`` the walker's mass, height and pace
+    (``pedestrian``; the vector env: ``pedestrian_mass``, ``pedestrian_height``,
+    ``pedestrian_pace``). step: also the
     ``reward_<name>`` terms, ``x_velocity`` (Δx / ctrl_dt, m/s), ``is_success`` and
     ``fell`` (a fall or non-finite state ended the episode).
 
@@ -232,7 +243,7 @@ class BridgeWalkEnv(gym.Env):
     | ``force_units`` | str | "newton" | contact forces in ``newton`` or ``body_weight`` |
     | ``observation`` | str | "flat" | ``flat`` (Box) or ``dict`` (Dict of named blocks) |
     | ``residual`` | bool | True | False: the action is the whole joint torque (× torque limit) |
-    | ``randomization`` | mapping | c log-uniform [1, 1000] | ``parameter``, ``distribution``, ``low``, ``high`` |
+    | ``randomization`` | mapping | c log-uniform [1, 1000] | ``parameter``, ``distribution``, ``low``, ``high``; ``population`` (None: off) draws the walker per episode (``docs/pedestrians.md``) |
     | ``reward`` | mapping | see Rewards | term weights |
     | ``residual_fraction`` | 6 floats | 0.3 each | residual limit / joint-torque limit |
     | ``perturb`` | bool | True | seeded start perturbation |
@@ -277,12 +288,12 @@ class BridgeWalkEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         compliance, sim_seed = draw_episode(self.np_random, self.config, options)
-        self.batch.start(0, compliance, sim_seed)
+        self.batch.start(0, compliance, sim_seed, draw_walker(self.np_random, self.config))
         self.batch.observe(_ONE)
         self._terminated = False
         if self.render_mode == "human":
             self.render()
-        return self.observation_format(self.batch.obs[0]), reset_info(self.batch, 0)
+        return self.observation_format(self.batch.obs[0], self.batch.weights[0]), reset_info(self.batch, 0)
 
     def step(self, action):
         if self._terminated:
@@ -294,7 +305,7 @@ class BridgeWalkEnv(gym.Env):
         self._terminated = status != VK.RUNNING
         if self.render_mode == "human":
             self.render()
-        return self.observation_format(b.obs[0]), float(b.reward[0]), self._terminated, False, step_info(b, 0)
+        return self.observation_format(b.obs[0], b.weights[0]), float(b.reward[0]), self._terminated, False, step_info(b, 0)
 
     def render(self):
         if self.render_mode is None:
@@ -315,8 +326,9 @@ class BridgeWalkEnv(gym.Env):
     # ------------------------------------------------------------------ state
     @property
     def sim(self):
-        """The template :class:`WalkSimulator` (plan, gains, body; its own state is not the env's)."""
-        return self.batch.sim
+        """The walker's :class:`WalkSimulator` (plan, gains, body; this episode's with a population;
+        its own state is not the env's)."""
+        return self.batch.simulator(0)
 
     @property
     def q(self) -> np.ndarray:

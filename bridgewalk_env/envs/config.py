@@ -13,6 +13,7 @@ from typing import Any, Mapping
 
 from ..bridge.compliance import COMPLIANCE_RANGE, first_frequency_range, nominal_bridge
 from ..human.pedestrian import Pedestrian
+from ..human.population import Population
 from ..config import (ConfigError, check_nonnegative, check_positive, check_range, config_mapping, from_mapping,
                       to_mapping)
 
@@ -34,6 +35,10 @@ class RandomizationConfig:
     distribution: str = "log_uniform"
     low: float = 1.0
     high: float = 16.0
+    population: Population | None = None
+    """Draw the walker too, per episode (after the bridge): mass, height and pace from this
+    population (:class:`~bridgewalk_env.human.population.Population`, DATA.md), the pace
+    inside what the gait family walks at the drawn height; None: the same walker always."""
 
     def __post_init__(self) -> None:
         if self.parameter not in PARAMETERS:
@@ -126,6 +131,9 @@ class EnvConfig:
                 raise ConfigError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
         if self.pedestrian is not None:
             Pedestrian.from_mapping(self.pedestrian)  # ranges and keys, before anything is built
+            if self.randomization.population is not None:
+                raise ConfigError("give either pedestrian (the same walker in every episode) or "
+                                  "randomization.population (one drawn per episode), not both")
         if len(self.residual_fraction) != 6:
             raise ConfigError(f"residual_fraction must have 6 entries, got {len(self.residual_fraction)}")
         for k, f in enumerate(self.residual_fraction):

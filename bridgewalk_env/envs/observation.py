@@ -19,6 +19,7 @@ import numpy as np
 from gymnasium import spaces
 
 from . import vector_kernel as VK
+from ..human.pedestrian import HEIGHT_RANGE, MASS_RANGE, PACE_RANGE
 from .batch import observation_layout
 from .config import EnvConfig
 
@@ -30,20 +31,26 @@ FORCE_BLOCK = "contact_forces"
 BODY_WEIGHT_UNIT = "body weight"
 
 
-def observation_space(privileged: bool) -> spaces.Box:
-    """The flat observation Box: ±inf except the phase (sin/cos in [-1, 1]) and the compliance (≥ 0).
+def observation_space(privileged: bool, population: bool = False) -> spaces.Box:
+    """The flat observation Box: ±inf except the phase (sin/cos in [-1, 1]), the compliance (≥ 0)
+    and the pedestrian's mass, height and pace (their ranges).
 
     Parameters
     ----------
     privileged : bool
         With the bridge block (44 entries instead of 39).
+    population : bool
+        Privileged with a population drawn per episode: with the pedestrian block (47).
     """
-    n = VK.OBS_PRIVILEGED if privileged else VK.OBS_BASE
+    n = len(observation_layout(privileged, population)[1])
     low = np.full(n, -np.inf, dtype=np.float32)
     high = np.full(n, np.inf, dtype=np.float32)
     low[17:19], high[17:19] = -1.0, 1.0
     if privileged:
         low[43] = 0.0
+    if n > VK.OBS_PRIVILEGED:
+        for k, (lo, hi) in enumerate((MASS_RANGE, HEIGHT_RANGE, PACE_RANGE)):
+            low[VK.OBS_PRIVILEGED + k], high[VK.OBS_PRIVILEGED + k] = lo, hi
     return spaces.Box(low, high, dtype=np.float32)
 
 
@@ -72,7 +79,8 @@ class ObservationFormat:
     def __init__(self, config: EnvConfig, weight: float):
         if not weight > 0:
             raise ValueError(f"weight must be > 0 N, got {weight!r}")
-        self.structure, names = observation_layout(config.privileged)
+        population = config.randomization.population is not None
+        self.structure, names = observation_layout(config.privileged, population)
         self.slices: dict[str, slice] = {}
         start = 0
         for name, size in self.structure.items():
@@ -84,7 +92,7 @@ class ObservationFormat:
         self.names = tuple(n for n, _ in names)
         self.units = tuple(unit if forces.start <= k < forces.stop else u for k, (_, u) in enumerate(names))
         self.is_dict = config.observation == "dict"
-        self.flat_space = observation_space(config.privileged)
+        self.flat_space = observation_space(config.privileged, population)
         if self.is_dict:
             low, high = self.flat_space.low, self.flat_space.high
             # a sequence of pairs keeps the documented block order (a plain dict would be sorted)
@@ -93,15 +101,19 @@ class ObservationFormat:
         else:
             self.space = self.flat_space
 
-    def __call__(self, raw: np.ndarray) -> np.ndarray | dict[str, np.ndarray]:
+    def __call__(self, raw: np.ndarray, weights=None) -> np.ndarray | dict[str, np.ndarray]:
         """The returned observation of a flat ``raw`` (n_obs,) or (n_env, n_obs) float32 array.
 
+        ``weights``: the walkers' weights m g, N — a float, or (n_env,) for a batch of walkers
+        of different sizes; None: the ``weight`` given at construction.
         Always a new array (or dict of new arrays): ``raw`` is left unchanged.
         """
         out = raw.copy()
         if self.force_scale != 1.0:
             sl = self.slices[FORCE_BLOCK]
-            out[..., sl] = raw[..., sl] * self.force_scale
+            # in float32, as a Python float scale multiplies a float32 array (bit for bit the same)
+            scale = self.force_scale if weights is None else (1.0 / np.asarray(weights, dtype=float)).astype(np.float32)
+            out[..., sl] = raw[..., sl] * (scale[..., None] if np.ndim(scale) else scale)
         if not self.is_dict:
             return out
         return {name: out[..., sl].copy() for name, sl in self.slices.items()}

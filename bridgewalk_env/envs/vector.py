@@ -23,7 +23,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from . import vector_kernel as VK
-from .batch import WalkerBatch, draw_episode
+from .batch import WalkerBatch, draw_episode, draw_walker
 from .bridgewalk import action_space, check_action
 from .config import EnvConfig, load_env_config
 from .observation import ObservationFormat
@@ -86,8 +86,9 @@ class BridgeWalkVectorEnv(VectorEnv):
 
     def _start(self, mask: np.ndarray, seeds, options) -> None:
         for i in np.flatnonzero(mask):
-            compliance, sim_seed = draw_episode(self._rng(i, seeds[i]), self.config, options)
-            self.batch.start(i, compliance, sim_seed)
+            rng = self._rng(i, seeds[i])
+            compliance, sim_seed = draw_episode(rng, self.config, options)
+            self.batch.start(i, compliance, sim_seed, draw_walker(rng, self.config))
         self.batch.observe(mask)
         self._elapsed[mask] = 0
 
@@ -112,7 +113,7 @@ class BridgeWalkVectorEnv(VectorEnv):
         self._autoreset[mask] = False
         self._terminated[mask] = False
         self._truncated[mask] = False
-        return self.observation_format(self.batch.obs), self._infos(mask, np.zeros(n, dtype=bool))
+        return self.observation_format(self.batch.obs, self.batch.weights), self._infos(mask, np.zeros(n, dtype=bool))
 
     def step(self, actions):
         n = self.num_envs
@@ -136,7 +137,7 @@ class BridgeWalkVectorEnv(VectorEnv):
         self._rewards[:] = np.where(stepping, b.reward, 0.0)
         self._autoreset[:] = self._terminated | self._truncated
         infos = self._infos(resetting, stepping)
-        obs = self.observation_format(b.obs)
+        obs = self.observation_format(b.obs, b.weights)
         return obs, self._rewards.copy(), self._terminated.copy(), self._truncated.copy(), infos
 
     def _infos(self, reset: np.ndarray, stepped: np.ndarray) -> dict[str, Any]:
@@ -158,6 +159,10 @@ class BridgeWalkVectorEnv(VectorEnv):
             put("x_velocity", b.dx / b.ctrl_dt, stepped)
         put("compliance", b.compliance.copy(), either)
         put("first_frequency", b.first_frequency.copy(), either)
+        if b.population:  # who walks, each env's (drawn at its reset)
+            peds = [b.simulator(i).pedestrian for i in range(b.n)]
+            for k in ("mass", "height", "pace"):
+                put(f"pedestrian_{k}", np.array([getattr(p, k) for p in peds]), either)
         if stepped.any():
             put("is_success", b.status == VK.SUCCESS, stepped)
             put("fell", (b.status == VK.FELL) | (b.status == VK.NON_FINITE), stepped)

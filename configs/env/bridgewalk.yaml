@@ -42,6 +42,13 @@ randomization:
   distribution: log_uniform  # log_uniform | uniform
   low: 1.0                # - (or Hz)
   high: 1000.0            # - (or Hz)
+  # Who walks, drawn per episode after the bridge (opt-in; docs/pedestrians.md): null, or a
+  # population {mass_mean: 75, mass_sd: 15, height_mean: 1.75, height_sd: 0.10, pace_mean:
+  # 1.87, pace_sd: 0.19} (each key optional; these are the defaults: kg lognormal, m and Hz
+  # normal, DATA.md "Pedestrian populations"), truncated to the pedestrian ranges and the
+  # pace to what the gait family walks at the drawn height. With privileged: true the
+  # observation gains the drawn mass, height and pace (entries 44-46).
+  population: null
 
 # Reward r = sum of the terms (each reported as info["reward_<name>"]); see the env docstring.
 reward:

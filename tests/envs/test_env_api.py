@@ -11,7 +11,7 @@ import pytest
 
 import bridgewalk_env  # noqa: F401  (registers BridgeWalk-v0)
 from bridgewalk_env.envs import MAX_EPISODE_STEPS, register_envs
-from bridgewalk_env.envs.batch import OBS_NAMES, PRIVILEGED_NAMES
+from bridgewalk_env.envs.batch import OBS_NAMES, PEDESTRIAN_NAMES, PRIVILEGED_NAMES
 from bridgewalk_env.envs.bridgewalk import BridgeWalkEnv
 from bridgewalk_env.envs.config import load_env_config
 from bridgewalk_env.config import ConfigError
@@ -192,6 +192,6 @@ def test_docstring_tables_match_the_code():
     actions = [cells for num, cells in rows if "residual torque" in cells[0]]
     assert [c[3] for c in actions] == ["hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"]
     obs = [(num, cells) for num, cells in rows if "residual torque" not in cells[0]]
-    names = OBS_NAMES + PRIVILEGED_NAMES
+    names = OBS_NAMES + PRIVILEGED_NAMES + PEDESTRIAN_NAMES
     assert [num for num, _ in obs] == list(range(len(names)))
     assert [(c[3], c[4]) for _, c in obs] == list(names)

@@ -198,3 +198,43 @@ def test_a_pedestrian_walks_the_env_and_is_reported():
 def test_bad_pedestrians_are_refused_at_make(ped, message):
     with pytest.raises(ValueError, match=message):
         gym.make("BridgeWalk-v0", pedestrian=ped)
+
+
+def test_a_population_draws_the_walker_per_episode():
+    from bridgewalk_env.gait.family import GaitFamily
+
+    env = BridgeWalkEnv(randomization={"population": {}}, privileged=True, force_units="body_weight")
+    assert env.observation_space.shape == (47,) and env.observation_names[44:] == (
+        "pedestrian_mass", "pedestrian_height", "pedestrian_pace")
+    family = GaitFamily.load("normal")
+    seen = []
+    for seed in range(3):
+        obs, info = env.reset(seed=seed)
+        ped = info["pedestrian"]
+        lo, hi = family.pace_range(ped["height"])
+        assert lo <= ped["pace"] <= hi
+        assert np.allclose(obs[44:], [ped["mass"], ped["height"], ped["pace"]], rtol=1e-6)
+        assert env.sim.body.config.body_mass == pytest.approx(ped["mass"], rel=1e-12)
+        obs, *_ = env.step(np.zeros(6))
+        assert np.all(np.isfinite(obs))
+        # forces in this walker's own body weights
+        weight = env.sim.body.weight
+        assert weight == pytest.approx(ped["mass"] * 9.81)
+        assert np.allclose(obs[31:39] * weight, env.batch.grf[0].ravel(), rtol=1e-6, atol=1e-3)
+        seen.append(ped["mass"])
+    assert len(set(seen)) == 3
+    again, info = env.reset(seed=1)
+    assert info["pedestrian"]["mass"] == seen[1]  # seeded
+
+
+def test_population_and_vector_env_and_refusals():
+    v = BridgeWalkVectorEnv(2, randomization={"population": {}})
+    _, infos = v.reset(seed=[1, 2])
+    single = [BridgeWalkEnv(randomization={"population": {}}).reset(seed=s)[1]["pedestrian"]["mass"] for s in (1, 2)]
+    assert list(infos["pedestrian_mass"]) == single
+    with pytest.raises(ConfigError, match="not both"):
+        load_env_config(None, pedestrian={"mass": 80}, randomization={"population": {}})
+    with pytest.raises(ConfigError, match="pace_sd"):
+        load_env_config(None, randomization={"population": {"pace_sd": -1}})
+    with pytest.raises(ConfigError, match="unknown key"):
+        load_env_config(None, randomization={"population": {"weight_mean": 80}})
