@@ -361,7 +361,8 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
     fit = fit_harmonics(tm, feet[:, :, 1].sum(axis=1), 1.0 / step_time, 5, weight=weight)
     dlf_excess = float(sum(max(0.0, a - DLF_MAX) for a in fit.alpha[1:4]))
     devs, bumps = [], 0
-    for k in range(footsteps):  # footstep k: samples round(k T / dt) to round((k + 1) T / dt)
+    judged = max(1, min(footsteps, int((q.shape[0] - 1) * dt / step_time + 1e-9)))  # whole footsteps held
+    for k in range(judged):  # footstep k: samples round(k T / dt) to round((k + 1) T / dt)
         y = q[int(round(k * step_time / dt)):int(round((k + 1) * step_time / dt)) + 1, 1]
         r = float(np.ptp(y))
         devs.append(max(0.0, BOB_RANGE[0] - r, r - BOB_RANGE[1]))
@@ -369,7 +370,7 @@ def plan_load_measures(t, q, grf_points, weight: float, step_time: float, footst
         bumps += max(0, pk.size - 1)
     return {"stance_fraction": float(loaded.mean()), "double_support": float(np.mean(loaded[:, 0] & loaded[:, 1])),
             "extra_maxima": float(extra), "dlf_excess": dlf_excess, "bob_deviation": float(np.mean(devs)),
-            "extra_bumps": float(bumps) / footsteps,
+            "extra_bumps": float(bumps) / judged,
             "force_deviation": _mean_deviation(deviations[1], reference),
             "ap_deviation": _mean_deviation(deviations[0], reference_ap)}
 

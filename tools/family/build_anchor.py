@@ -1,11 +1,12 @@
 """Build one gait-family anchor of the normal gait at a walked pace (reference body).
 
-PYTHONPATH=$PWD python tools/family/build_anchor.py PACE NAME [OUTDIR]
+PYTHONPATH=$PWD python tools/family/build_anchor.py PACE NAME [OUTDIR [SOURCE]]
 
 The steps (each one's gait file and log in OUTDIR, default /work/family; the kept anchor is
 copied into bridgewalk_env/gait/data/ by hand after its acceptance is read):
 
-1. ``warm_start.py``: the shipped plan stretched to PACE by the walk ratio;
+1. ``warm_start.py``: SOURCE (default the shipped normal plan; better the nearest anchor
+   built, a gait file) stretched to PACE by the walk ratio;
 2. ``tools/walker_load/polish.py``: Powell on J (the shipped plan's recorded weights, the load
    terms included), box ±6°, 2000 evaluations;
 3. ``tools/walker_load/polish_closed.py`` twice: Powell on J plus the closed loop's force shape
@@ -32,10 +33,11 @@ def run(cmd, log, **env):
 def main():
     pace, name = float(sys.argv[1]), sys.argv[2]
     out = Path(sys.argv[3] if len(sys.argv) > 3 else "/work/family")
+    source = sys.argv[4] if len(sys.argv) > 4 else "normal"
     out.mkdir(parents=True, exist_ok=True)
     py = sys.executable
     w, p, c, d = (out / f"{name}_{s}.json" for s in ("warm", "polish", "closed1", "closed2"))
-    run([py, "tools/family/warm_start.py", "normal", str(pace), str(w)], out / f"{name}_warm.log")
+    run([py, "tools/family/warm_start.py", source, str(pace), str(w)], out / f"{name}_warm.log")
     run([py, "tools/walker_load/polish.py", str(w), str(p), "2000"], out / f"{name}_polish.log", JR="6")
     run([py, "tools/walker_load/polish_closed.py", str(p), str(c), "900"], out / f"{name}_closed1.log",
         W_DLF="50", W_MAXIMA="1", FOOTSTEPS="16")
