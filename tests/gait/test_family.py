@@ -30,14 +30,21 @@ def test_each_anchors_recorded_pace_is_the_closed_loops(gait):
 
 def test_locate_and_pace_range():
     fam = GaitFamily.load("normal")
-    (w,), ratio = fam.locate(Pedestrian())
-    assert w == (0, 1.0) and ratio == 1.0
+    shipped = [i for i, a in enumerate(fam.anchors) if a.plan == "normal"]
+    (w,), ratio = fam.locate(Pedestrian())  # the reference pedestrian: the shipped anchor alone
+    assert w == (shipped[0], 1.0) and ratio == 1.0
+    plan, shipped_plan = fam.plan(Pedestrian(), Similarity()), load_gait("normal")
+    assert np.array_equal(plan.parameters, shipped_plan.parameters) and plan.step_time == shipped_plan.step_time
     lo, hi = fam.pace_range(1.8)
-    f0 = fam.anchors[0].walked_pace
-    assert lo == pytest.approx(f0 * (1 - PACE_MARGIN)) and hi == pytest.approx(f0 * (1 + PACE_MARGIN))
+    f0, f1 = fam.anchors[0].walked_pace, fam.anchors[-1].walked_pace
+    assert lo == pytest.approx(f0 * (1 - PACE_MARGIN)) and hi == pytest.approx(f1 * (1 + PACE_MARGIN))
     assert fam.pace_range(1.6)[0] == pytest.approx(lo * math.sqrt(1.8 / 1.6))
-    _, ratio = fam.locate(Pedestrian(pace=f0 * (1 + 0.5 * PACE_MARGIN)))
+    _, ratio = fam.locate(Pedestrian(pace=f1 * (1 + 0.5 * PACE_MARGIN)))
     assert ratio == pytest.approx(1 + 0.5 * PACE_MARGIN)
+    if len(fam.anchors) > 1:  # between two anchors: their weights, no time-scaling
+        mid = 0.5 * (fam.anchors[0].walked_pace + fam.anchors[1].walked_pace)
+        weights, ratio = fam.locate(Pedestrian(pace=mid))
+        assert ratio == 1.0 and [i for i, _ in weights] == [0, 1] and weights[1][1] == pytest.approx(0.5)
     with pytest.raises(ValueError, match=r"at this height it walks \d\.\d{3}-\d\.\d{3} Hz"):
         fam.locate(Pedestrian(pace=hi * 1.001))
 
