@@ -24,7 +24,7 @@ def test_the_page_follows_the_report():
     text = benchmark.render(reports, root=ROOT)
     for label, _ in benchmark.ROWS:
         assert f"| {label} |" in text
-    assert text.count("no results yet") == 2  # SAC, TD3 until their seeds are trained
+    assert text.count("no results yet") == len(benchmark.REPORTS) - len(reports)  # an algorithm not yet evaluated
     changed = copy.deepcopy(reports)
     base = changed[0][1]["controllers"]["baseline"]
     base["critical_compliance"] = 12.5
