@@ -141,10 +141,11 @@ controller whose success rate sits just above the 90 % threshold on the stiff br
 **Status.** PPO: the five shipped seeds, `pretrained/ppo_s0` … `pretrained/ppo_s4`
 (`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the normal walker
 without the ripple of 2026-12-18, plan q9; seed 0 is the default run), evaluated by
-`python evaluate.py`. SAC and TD3 are
-still to run: `train.py --algo sac --seeds 0 1 2 3 4` (and `td3`) at the default budget, then
-`evaluate.py --runs runs/sac_s* --out results/sac` (and `td3`) and `python -m agents.benchmark`,
-which reads those reports when they exist.
+`python evaluate.py`. SAC: five seeds on the same walker (`python train.py --algo sac --seeds
+0 1 2 3 4 --ray`, default budget, 2026-12-18; the run directories are not shipped: ~1 GB
+each with the replay buffer), evaluated by `python evaluate.py --runs runs/sac_s* --out
+results/sac` (its own baseline row repeats the shipped report's). TD3 is still to run: the same
+two commands with `td3`, then `python -m agents.benchmark`, which reads every report that exists.
 
 ## What is reproducible where
 
