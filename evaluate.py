@@ -42,6 +42,7 @@ FLOQUET_CHOICES = ("baseline", "all", "none")
 
 def parser() -> argparse.ArgumentParser:
     from agents.evaluation import MarginSettings
+    from bridgewalk_env.cli.options import add_pedestrian_options
     from bridgewalk_env.distributed import add_ray_option
 
     d = MarginSettings()  # the defaults of the protocol: one source
@@ -73,11 +74,7 @@ def parser() -> argparse.ArgumentParser:
                    help=f"also evaluate the bridges with f1 = k f_p, k = 1..N (default: {d.pacing_resonances}; "
                         "0: the log grid alone)")
     p.add_argument("--baseline-only", action="store_true", help="evaluate the baseline alone")
-    p.add_argument("--mass", type=float, metavar="KG", help="walk this pedestrian: body mass, kg (45-120)")
-    p.add_argument("--height", type=float, metavar="M", help="walk this pedestrian: height, m (1.50-2.00)")
-    p.add_argument("--pace", type=float, metavar="HZ",
-                   help="walk this pedestrian: pace, Hz (1.5-2.4, walkable by the gait family at that height; "
-                        "docs/pedestrians.md). With any of the three the report goes to results/evaluation by default")
+    add_pedestrian_options(p, "; with any of the three the report goes to results/evaluation by default")
     p.add_argument("--floquet", choices=FLOQUET_CHOICES, default="baseline",
                    help="whose Floquet multiplier (rigid ground, agents.stepmap) to compute: the baseline's (default), "
                         "every controller's (~10 s each; a learned policy's is not resolved at float32 observations, "
@@ -230,12 +227,9 @@ def load_controller_checked(run, privileged: bool) -> None:
 
 def pedestrian(args: argparse.Namespace) -> dict:
     """The pedestrian of --mass --height --pace (the keys given), validated; {} for none."""
-    given = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
-    if given:
-        from bridgewalk_env.human.pedestrian import Pedestrian
+    from bridgewalk_env.cli.options import pedestrian_options
 
-        Pedestrian.from_mapping(given)
-    return given
+    return pedestrian_options(args)
 
 
 def shipped(args: argparse.Namespace) -> bool:

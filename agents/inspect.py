@@ -52,7 +52,7 @@ def record_episode(controller, compliance: float, seed: int = 10_000, env_kwargs
         rows["t"].append(batch.t[0])
         rows["q"].append(batch.q[0].copy())
         rows["action"].append(a[0])
-        rows["residual"].append(a[0] * batch.res_limit)
+        rows["residual"].append(a[0] * batch.res_limits[0])
         rows["u"].append(batch.u[0].copy())
         rows["phase"].append(np.arctan2(batch.obs[0, 17], batch.obs[0, 18]) / (2 * np.pi) % 1.0)
         rows["deck_y"].append(batch.deck_y[0].copy())

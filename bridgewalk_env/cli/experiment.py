@@ -13,6 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
+from bridgewalk_env.cli.options import add_pedestrian_options, pedestrian_options
 from bridgewalk_env.gait import GAITS
 
 NAMES = ("fig10", "fig11", "fig12", "fig13", "fig14", "comparison")
@@ -26,10 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, help="seed recorded in the metadata and used for a perturbed start "
                         "(with --perturb); default: the config's")
     parser.add_argument("--perturb", action="store_true", help="perturb the start (joints ±2 deg, torso ±0.05 m/s)")
-    parser.add_argument("--mass", type=float, metavar="KG", help="the pedestrian who walks: body mass, kg (45-120)")
-    parser.add_argument("--height", type=float, metavar="M", help="the pedestrian: height, m (1.50-2.00)")
-    parser.add_argument("--pace", type=float, metavar="HZ", help="the pedestrian: pace, Hz (1.5-2.4, walkable by "
-                        "the gait family at that height for every gait run; docs/pedestrians.md)")
+    add_pedestrian_options(parser, "; with --pace, for every gait run")
     parser.add_argument("--config", metavar="YAML", help="experiment config (default configs/experiments/default.yaml)")
     parser.add_argument("--overwrite", action="store_true", help="replace results in existing output folders")
 
@@ -47,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
         changes["seed"] = int(args.seed)
     if args.perturb:
         changes["perturb"] = True
-    pedestrian = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
+    pedestrian = pedestrian_options(args)
     if pedestrian:
         changes["pedestrian"] = pedestrian
     if changes:

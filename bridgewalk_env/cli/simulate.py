@@ -11,6 +11,7 @@ import argparse
 import json
 from pathlib import Path
 
+from bridgewalk_env.cli.options import add_pedestrian_options, pedestrian_options
 from bridgewalk_env.gait import GAITS as WALKING_GAITS
 
 GAITS = WALKING_GAITS + ("stand",)
@@ -26,11 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--compliance", type=float, metavar="C", help="with --ground bridge: compliance c > 0 (stiffness K/c)")
     group.add_argument("--first-frequency", type=float, metavar="F", help="with --ground bridge: first vertical frequency, Hz")
-    parser.add_argument("--mass", type=float, metavar="KG", help="the pedestrian's body mass, kg (45-120; default 75)")
-    parser.add_argument("--height", type=float, metavar="M", help="the pedestrian's height, m (1.50-2.00; default 1.80)")
-    parser.add_argument("--pace", type=float, metavar="HZ",
-                        help="the pedestrian's pace, heel strikes per second (1.5-2.4 and walkable by the gait "
-                             "family at that height; default: the shipped gait's Froude pace; docs/pedestrians.md)")
+    add_pedestrian_options(parser)
     parser.add_argument("--steps", type=int, default=30, metavar="N", help="footsteps to walk (default 30)")
     parser.add_argument("--duration", type=float, default=3.0, metavar="S", help="with --gait stand: simulated time, s")
     parser.add_argument("--seed", type=int, default=0, help="seed of the start perturbation (with --perturb)")
@@ -54,8 +51,7 @@ def _pedestrian(args):
     """The pedestrian of ``--mass --height --pace`` (each optional), validated."""
     from bridgewalk_env.human.pedestrian import Pedestrian
 
-    given = {k: getattr(args, k) for k in ("mass", "height", "pace") if getattr(args, k) is not None}
-    return Pedestrian.from_mapping(given)
+    return Pedestrian.from_mapping(pedestrian_options(args))
 
 
 def _stand(args):

@@ -169,9 +169,7 @@ class WalkerBatch:
         self.ctrl_dt = sim.ctrl_dt
         self.n_sub = sim.n_sub
         self.speed = sim.speed
-        self.torque_limit = sim.gains.torque_limit.per_joint()
         self.residual = bool(config.residual)
-        self.res_limit = self._residual_limit(sim)
         self.start_x = sim.start_x
         self.deck_end = sim.deck_end
         self.success_x = self.deck_end + config.success_margin
@@ -179,7 +177,8 @@ class WalkerBatch:
         n_modes = kd.omega.shape[0]
         #: who each walker is (plan, gains, body), stacked for the kernel; all the template at first
         self.models = WalkerModels(n, sim, None if self.residual else full_torque_law)
-        self.res_limits = np.repeat(self.res_limit[None], n, axis=0)
+        #: each walker's action scale (6,), N·m: the residual limit, or the torque limit (``residual: false``)
+        self.res_limits = np.repeat(self._residual_limit(sim)[None], n, axis=0)
         #: the deck's geometry (x0, dx, mode shapes), common to every walker's bridge
         self.deck = (kd.deck_x0, kd.deck_dx, kd.deck_phi)
         self.q = np.zeros((n, 9))

@@ -280,7 +280,6 @@ class BridgeWalkEnv(gym.Env):
         self.observation_structure = dict(self.observation_format.structure)
         self.observation_names = self.observation_format.names
         self.observation_units = self.observation_format.units
-        self.residual_limit = self.batch.res_limit.copy()
         self._terminated = False
         self._renderer = None
 
@@ -329,6 +328,11 @@ class BridgeWalkEnv(gym.Env):
         """The walker's :class:`WalkSimulator` (plan, gains, body; this episode's with a population;
         its own state is not the env's)."""
         return self.batch.simulator(0)
+
+    @property
+    def residual_limit(self) -> np.ndarray:
+        """The action's scale (6,), N·m, of this episode's walker (a copy)."""
+        return self.batch.res_limits[0].copy()
 
     @property
     def q(self) -> np.ndarray:

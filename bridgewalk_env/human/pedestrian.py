@@ -14,7 +14,6 @@ N(1.87, 0.19) Hz, Pachi & Ji 2005: 1.99 ± 0.17 Hz).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
@@ -89,10 +88,6 @@ class Pedestrian:
     def body(self, reference: HumanConfig | None = None) -> HumanBody:
         """The pedestrian's :class:`HumanBody`."""
         return HumanBody(self.config(reference))
-
-    def froude_pace(self, gravity: float = 9.81) -> float:
-        """The dimensionless pace f √(H / g) (None if the pace is not set)."""
-        return None if self.pace is None else self.pace * math.sqrt(self.height / gravity)
 
     def to_dict(self) -> dict[str, float | None]:
         return {"mass": self.mass, "height": self.height, "pace": self.pace}

@@ -1,8 +1,6 @@
 """Pedestrians and dynamic similarity at the body level: ranges, scaled anthropometry, scaled contact."""
 
-import math
 
-import numpy as np
 import pytest
 
 from bridgewalk_env.human import HumanBody, HumanConfig
@@ -68,9 +66,3 @@ def test_similarity_scales_follow_their_dimensions():
     assert c.friction == ref.friction
     with pytest.raises(ValueError, match="length_ratio"):
         Similarity(1.0, 0.0)
-
-
-def test_froude_pace():
-    assert Pedestrian(height=1.8, pace=2.0).froude_pace() == pytest.approx(2.0 * math.sqrt(1.8 / 9.81))
-    assert Pedestrian().froude_pace() is None
-    assert np.isfinite(Pedestrian(pace=1.5).froude_pace())

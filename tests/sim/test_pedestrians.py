@@ -79,7 +79,7 @@ def test_pedestrians_of_other_sizes_walk_at_the_familys_pace(mass, height):
 
 def test_a_pedestrian_crosses_the_nominal_bridge():
     sim = ManBridgeSimulator("normal", compliance=1.0, pedestrian={"mass": 100.0, "height": 1.70})
-    out = sim.run(int(sim._nominal.span / sim.plan.step_length) + 4)
+    out = sim.run(int((sim.deck_end - sim.start_x) / sim.plan.step_length) + 4)
     assert not out["fell"] and sim.q[0] > sim.deck_end
 
 

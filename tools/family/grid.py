@@ -57,7 +57,7 @@ def judge(args) -> dict:
         ok += sim.run(30)["steps_completed"] >= 30
     row["perturbed_ok"] = ok
     bridge = ManBridgeSimulator("normal", compliance=1.0, pedestrian=ped)
-    n = int(bridge._nominal.span / bridge.plan.step_length) + 6
+    n = int((bridge.deck_end - bridge.start_x) / bridge.plan.step_length) + 6
     bridge.run(n)
     row["crosses_10hz"] = bool(bridge.q[0] > bridge.deck_end and not bridge.fall_reason)
     return row

@@ -1,0 +1,31 @@
+"""Command-line options shared by ``bridgewalk simulate``, ``bridgewalk experiment`` and ``evaluate.py``."""
+
+from __future__ import annotations
+
+import argparse
+
+from bridgewalk_env.human.pedestrian import HEIGHT_RANGE, MASS_RANGE, PACE_RANGE, Pedestrian
+
+__all__ = ["add_pedestrian_options", "pedestrian_options"]
+
+_KEYS = ("mass", "height", "pace")
+
+
+def add_pedestrian_options(parser: argparse.ArgumentParser, pace_help: str = "") -> None:
+    """``--mass KG --height M --pace HZ``: who walks (docs/pedestrians.md)."""
+    parser.add_argument("--mass", type=float, metavar="KG",
+                        help=f"the pedestrian's body mass, kg ({MASS_RANGE[0]:g}-{MASS_RANGE[1]:g}; default 75)")
+    parser.add_argument("--height", type=float, metavar="M",
+                        help=f"the pedestrian's height, m ({HEIGHT_RANGE[0]:.2f}-{HEIGHT_RANGE[1]:.2f}; default 1.80)")
+    parser.add_argument("--pace", type=float, metavar="HZ",
+                        help=f"the pedestrian's pace, heel strikes per second ({PACE_RANGE[0]:g}-{PACE_RANGE[1]:g}, "
+                             f"walkable by the gait family at that height; default: the shipped gait's Froude pace"
+                             f"{pace_help}; docs/pedestrians.md)")
+
+
+def pedestrian_options(args: argparse.Namespace) -> dict[str, float]:
+    """The pedestrian keys given on the command line ({} for none), validated
+    (:meth:`Pedestrian.from_mapping`: a ValueError names the parameter and its range)."""
+    given = {k: getattr(args, k) for k in _KEYS if getattr(args, k, None) is not None}
+    Pedestrian.from_mapping(given)
+    return given
