@@ -348,11 +348,13 @@ def test_simulate_refuses_a_bridge_on_rigid_ground_and_a_soft_beam(capsys):
     assert code == 2 and "compliance must lie in [0.0004, 44.44]" in err
 
 
-@pytest.mark.xfail(strict=True, reason="issue 17 open: the heel-pad body held by joint PD (STAND_KP/KD, any gains "
-                   "2000-10000 N m/rad) drifts backward (-6 N friction from the start) and topples over its heels "
-                   "at t = 2.2 s (torso pitch 45 deg); the paper-foot body stands (test_integration); standing "
-                   "people on a bridge need a standing balance law first")
 def test_stand_demo_stands_for_five_seconds(capsys):
+    """The quiet-standing pose (control/stand.py) held for 5 s, still (it used to topple over
+    the heels at 2.2 s: the upright pose put the COM over the heels, and its torques in step D
+    let the feet creep)."""
     code, out, _ = run(capsys, "simulate", "--gait", "stand", "--duration", "5", "--json")
     assert code == 0
-    assert not json.loads(out)["fell"]
+    summary = json.loads(out)
+    assert not summary["fell"]
+    assert abs(summary["speed"]) < 1e-6
+    assert 0.02 < summary["posture"]["com_ahead_of_ankle"] < 0.07

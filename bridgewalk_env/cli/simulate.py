@@ -4,7 +4,7 @@
 terms): ``--steps`` footsteps on rigid ground, or a crossing of the bridge (``--ground
 bridge``, or ``--bridge FILE`` for your own truss or beam): from the rigid approach over
 the whole deck, recorded every 2 ms, with the deck's serviceability in the summary's
-``deck`` section (docs/loads.md). ``--gait stand`` holds quiet standing by joint PD.
+``deck`` section (docs/loads.md). ``--gait stand`` holds quiet standing: the pose of :mod:`bridgewalk_env.control.stand` by joint PD around it.
 ``--mass --height --pace`` choose the pedestrian (docs/pedestrians.md); the summary
 reports it.
 """
@@ -56,6 +56,7 @@ def _pedestrian(args):
 def _stand(args):
     import numpy as np
 
+    from bridgewalk_env.control.stand import standing_posture
     from bridgewalk_env.dynamics.body_sim import STAND_KD, STAND_KP, BodySimulator
 
     if not args.duration > 0:
@@ -67,18 +68,22 @@ def _stand(args):
     pedestrian = _pedestrian(args)
     body = pedestrian.body()
     sim = BodySimulator(body)
-    q0 = body.standing_q(penetration=body.weight / (4 * body.config.contact.stiffness))
+    posture = standing_posture(body)
+    q0 = posture.q.copy()
     qd0 = np.zeros(9)
     if args.perturb:
         rng = np.random.default_rng(args.seed)
         q0[3:] += np.radians(rng.uniform(-2.0, 2.0, 6))
         qd0[:2] += rng.uniform(-0.05, 0.05, 2)
     sim.reset(q0, qd0)
-    traj = sim.record(args.duration, kp=np.full(6, STAND_KP), kd=np.full(6, STAND_KD))
+    traj = sim.record(args.duration, psi_ref=posture.q[3:], kp=np.full(6, STAND_KP), kd=np.full(6, STAND_KD),
+                      u_held=posture.u_ff)
     reason = str(traj.pop("fall_reason"))
     summary = {"steps_completed": 0, "fell": bool(reason), "fall_reason": reason or None, "step_length_mean": None,
                "cadence": None, "speed": float((traj["q"][-1, 0] - traj["q"][0, 0]) / max(traj["t"][-1], 1e-12)),
-               "time": float(traj["t"][-1]), "pedestrian": pedestrian.to_dict()}
+               "time": float(traj["t"][-1]), "pedestrian": pedestrian.to_dict(),
+               "posture": {"lean_deg": float(np.degrees(posture.lean)),
+                           "com_ahead_of_ankle": posture.com_ahead_of_ankle}}
     return body, summary, traj
 
 

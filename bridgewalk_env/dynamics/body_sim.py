@@ -90,8 +90,13 @@ class BodySimulator:
         self.grf[:] = 0.0
         self.u_mean[:] = 0.0
 
-    def run(self, n: int, u_ff=None, psi_ref=None, psid_ref=None, kp=None, kd=None, u_max=None) -> None:
+    def run(self, n: int, u_ff=None, psi_ref=None, psid_ref=None, kp=None, kd=None, u_max=None,
+            u_held=None) -> None:
         """Advance n substeps under eq. 13 with references and gains held (all (6,); default 0, no limit).
+
+        ``u_held`` (6,), N·m: joint torques held in the explicit step E beside gravity
+        (:func:`~bridgewalk_env.dynamics.integrator.substep`'s ``held``: a static load such as
+        quiet standing's, :mod:`bridgewalk_env.control.stand`), outside eq. 13's limits.
 
         Raises
         ------
@@ -102,9 +107,10 @@ class BodySimulator:
         if int(n) != n or n < 0:
             raise ValueError(f"n must be a non-negative integer, got {n!r}")
         ctrl = joint_law(u_ff, psi_ref, psid_ref, kp, kd, u_max)
+        held = np.zeros(6) if u_held is None else _as_vector("u_held", u_held, 6)
         q, qd = self.q.copy(), self.qd.copy()
         status = K.run_surface(q, qd, int(n), self.dt, ctrl, self.surface, self.model, self.work, self.grf,
-                                self.u_mean)
+                                self.u_mean, held)
         if status != K.OK:
             raise FloatingPointError(f"body simulation failed at t = {self.t:.4f} s: {K.STATUS_MESSAGES[status]}")
         self.q, self.qd = q, qd
@@ -118,7 +124,7 @@ class BodySimulator:
         duration, record_dt : float
             s; record_dt must be a whole number of physics steps.
         **law
-            Arguments of :meth:`run` (u_ff, psi_ref, psid_ref, kp, kd, u_max).
+            Arguments of :meth:`run` (u_ff, psi_ref, psid_ref, kp, kd, u_max, u_held).
 
         Returns
         -------

@@ -362,7 +362,7 @@ def dissipate(q, qd, h, ctrl, surface, m, w, frozen=False, kin_ready=False):
 
 
 @njit(cache=True, _nrt=False)
-def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
+def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False, held=None):
     """Advance (q, qd) in place by one substep h: D (implicit) then E (RK4).
 
     Parameters
@@ -382,6 +382,14 @@ def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
         Joint torques applied over the substep, N·m.
     kin_ready : bool
         The kinematics in ``w`` are already those of (q, qd) (the caller computed them).
+    held : (6,) array, optional
+        Joint torques held over the substep in step E (explicit, with gravity), N·m, on top
+        of the implicit joint law of step D (not clipped by its limits). For a static load:
+        quiet standing puts its static torques here (``control.stand``), so that gravity and
+        the torques that hold the body balance inside step E; as eq. 13's feed-forward in D
+        the unpowered linkage sags during every E step and a loaded foot creeps forward at
+        about a h / 2 (≈ 15 mm/s for the standing 75-kg body at h = 1 ms), friction being
+        a velocity law of step D only. The walking loops do not use it.
 
     Returns
     -------
@@ -399,6 +407,10 @@ def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
         w.tau[k] = 0.0
         w.qs[k] = q[k]
         w.vs[k] = qd[k]
+    if held is not None:
+        for j in range(N_JOINTS):
+            w.tau[3 + j] = held[j]
+            u[j] += held[j]
     weights = (1.0, 2.0, 2.0, 1.0)
     for stage in range(4):
         for k in range(N_Q):
@@ -423,7 +435,7 @@ def substep(q, qd, ctrl, h, surface, m, w, force, u, kin_ready=False):
 
 
 @njit(cache=True, _nrt=False)
-def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean):
+def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean, held):
     """n substeps on a surface of constant height and velocity under a held joint law (eq. 13).
 
     Parameters
@@ -442,6 +454,8 @@ def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean):
         Mean contact force on each point over the n substeps, N.
     u_mean : (6,) array, written
         Mean joint torque, N·m.
+    held : (6,) array
+        Joint torques held in step E (:func:`substep`'s ``held``), N·m; zeros for none.
 
     Returns
     -------
@@ -452,7 +466,7 @@ def run_surface(q, qd, n, h, ctrl, surface, m, w, grf, u_mean):
     grf[:, :] = 0.0
     u_mean[:] = 0.0
     for i in range(n):
-        status = substep(q, qd, ctrl, h, surface, m, w, force, u)
+        status = substep(q, qd, ctrl, h, surface, m, w, force, u, False, held)
         if status != OK:
             return status
         for c in range(N_CONTACT):
