@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
@@ -89,6 +90,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    start = time.perf_counter()
     args = parser().parse_args(argv)
     from bridgewalk_env.io import check_output_dir, prepare_output_dir
 
@@ -124,14 +126,17 @@ def main(argv: list[str] | None = None) -> int:
     try:  # Ray connects (or is refused) before the output folder is made; run_jobs reuses the session
         with ray_session(args.ray) if args.ray is not None else nullcontext():
             out = output_dir(args, prepare_output_dir)
-            return _run(args, settings, jobs, env_kwargs, model_path, out)
+            return _run(args, settings, jobs, env_kwargs, model_path, out, start)
     except (ValueError, *RAY_ERRORS) as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
 
 
-def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path: Path | None, out: Path) -> int:
-    """Evaluate the checked jobs and write the report into ``out``; the exit status."""
+def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path: Path | None, out: Path,
+         start: float) -> int:
+    """Evaluate the checked jobs and write the report into ``out``; the exit status. The
+    report's metadata records the run's wall time from ``start`` (``time.perf_counter()``
+    when ``main`` began) to the report, and the processes it ran in."""
     from dataclasses import asdict
 
     from agents.protocol import job_dict, run_jobs
@@ -146,15 +151,18 @@ def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path:
 
     where = (f"{min(args.workers, len(jobs))} process(es)" if args.ray is None
              else f"{len(jobs)} Ray task(s) (--ray {args.ray})")
-    print(f"evaluating {len(jobs)} controller(s) in {where}; the first run compiles the physics kernels (~30 s)",
-          flush=True)
+    print(f"evaluating {len(jobs)} controller(s) in {where}; the first run after an install compiles the physics "
+          "kernels (about a minute)", flush=True)
     # a ValueError here (a --policy that answers badly mid-run) is reported by main
     results = run_jobs(jobs, settings, env_kwargs, with_floquet=args.floquet != "none", workers=args.workers,
                        threads=args.threads, done=done, ray=args.ray)
     controllers = controller_entries(jobs, results, (settings.c_min, settings.c_max))
     report = write_report(out, controllers, {**asdict(settings), "env_kwargs": env_kwargs},
                           {"model": str(model_path) if model_path else None,
-                           "jobs": [job_dict(j) for j in jobs]})
+                           "jobs": [job_dict(j) for j in jobs],
+                           "wall_time_s": round(time.perf_counter() - start, 1),
+                           "workers": None if args.ray is not None else min(args.workers, len(jobs)),
+                           "ray": args.ray})
     if report["margin_ratio"] is not None:
         print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
     elif report["margin_ratio_lower_bound"] is not None:
