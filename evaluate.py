@@ -149,8 +149,8 @@ def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path:
               f"({res['search']['status']}); rigid {res['rigid']['success_rate']:.2f}, "
               f"10 Hz bridge {res['nominal']['success_rate']:.2f}", flush=True)
 
-    where = (f"{min(args.workers, len(jobs))} process(es)" if args.ray is None
-             else f"{len(jobs)} Ray task(s) (--ray {args.ray})")
+    processes = None if args.ray is not None else min(args.workers, len(jobs))
+    where = f"{processes} process(es)" if processes is not None else f"{len(jobs)} Ray task(s) (--ray {args.ray})"
     print(f"evaluating {len(jobs)} controller(s) in {where}; the first run after an install compiles the physics "
           "kernels (about a minute)", flush=True)
     # a ValueError here (a --policy that answers badly mid-run) is reported by main
@@ -161,7 +161,7 @@ def _run(args: argparse.Namespace, settings, jobs, env_kwargs: dict, model_path:
                           {"model": str(model_path) if model_path else None,
                            "jobs": [job_dict(j) for j in jobs],
                            "wall_time_s": round(time.perf_counter() - start, 1),
-                           "workers": None if args.ray is not None else min(args.workers, len(jobs)),
+                           "workers": processes,
                            "ray": args.ray})
     if report["margin_ratio"] is not None:
         print(f"margin ratio learned / baseline: {report['margin_ratio']:.2f}")
