@@ -16,7 +16,10 @@ PYTHONPATH=$PWD python tools/walker_load/polish_closed.py START.json OUT.json MA
 (GAINS.json: a tune record whose gains_full are walked, default the shipped normal gains; the
 feed-forward is always the squeeze-free one; KEY=VALUE: CostWeights overrides.)
 Environment: W_SHAPE (15), W_MAXIMA (0.5), W_DLF (0; on Σ max(0, DLF2..4 − 0.1)), FALL (100), JR (3),
-FOOTSTEPS (12 walked, the first 4 not judged).
+FOOTSTEPS (12 walked, the first 4 not judged), W_ANGLES (0) and ANGLE_K (1.5): the term
+(W_ANGLES * e)^2 with e the RMS over the closed loop's mean stride (Fukuchi's percentages)
+and the three joints of max(0, |ψ − mean| / SD − ANGLE_K) — the walked angles, not the plan's
+(``angles`` in J judges the plan against ± 1 SD); ANGLE_JOINTS (hip,knee,ankle) limits it.
 """
 import json
 import os
@@ -30,7 +33,7 @@ from scipy.optimize import minimize
 from bridgewalk_env.control.baseline import load_baseline_gains
 from bridgewalk_env.gait.inverse_dynamics import CostWeights, footstep_cost, plan_landings
 from bridgewalk_env.gait.library import load_gait, save_gait
-from bridgewalk_env.gait.load import plan_load_measures
+from bridgewalk_env.gait.load import plan_load_measures, stride_angles, strides
 from bridgewalk_env.gait.normative import load_normative
 from bridgewalk_env.gait.optimize import DESettings, _Objective, parameter_bounds
 from bridgewalk_env.human import HumanBody
@@ -43,6 +46,19 @@ W_MAXIMA = float(os.environ.get("W_MAXIMA", "0.5"))
 FALL = float(os.environ.get("FALL", "100"))
 W_DLF = float(os.environ.get("W_DLF", "0"))
 FOOTSTEPS, SKIP = int(os.environ.get("FOOTSTEPS", "12")), 4
+W_ANGLES = float(os.environ.get("W_ANGLES", "0"))
+ANGLE_K = float(os.environ.get("ANGLE_K", "1.5"))
+ANGLE_JOINTS = [("hip", "knee", "ankle").index(j) for j in os.environ.get("ANGLE_JOINTS", "hip,knee,ankle").split(",")]
+
+
+def angle_excess(t, q, grf, weight, normative):
+    """RMS of max(0, |ψ − mean| / SD − ANGLE_K) over the mean walked stride and ANGLE_JOINTS;
+    also the coverage of mean ± 2 SD per joint."""
+    st = [s for s in strides(t, grf, weight)]
+    ang = np.degrees(stride_angles(t, q[:, 3:], st, normative.cycle_percent)).mean(axis=0)
+    z = np.abs(ang - normative.angle_mean) / normative.angle_sd
+    e = float(np.sqrt(np.mean(np.maximum(0.0, z[:, ANGLE_JOINTS] - ANGLE_K) ** 2)))
+    return e, {f"coverage_{n}": float(np.mean(z[:, j] <= 2.0)) for j, n in enumerate(("hip", "knee", "ankle"))}
 
 
 def closed_loop(plan, body, gains, normative):
@@ -62,6 +78,11 @@ def closed_loop(plan, body, gains, normative):
     m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
                            reference=(normative.stance_percent, normative.force_mean))
     term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
+    if W_ANGLES > 0:
+        k1 = int(round(SKIP * plan.step_time / sim.ctrl_dt))
+        e, cov = angle_excess(tr["t"][k1:], tr["q"][k1:], tr["grf"][k1:], body.weight, normative)
+        term += (W_ANGLES * e) ** 2
+        m = {**m, "angle_excess": e, **cov}
     return term, m
 
 
@@ -116,6 +137,8 @@ def main():
                    "terms_optimised": {k: float(v) for k, v in terms.items()}, "weights": asdict(weights),
                    "polish": {"method": "Powell", "evaluations": int(res.nfev), "start": start,
                               "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "W_DLF": W_DLF, "FALL": FALL,
+                                              "W_ANGLES": W_ANGLES, "ANGLE_K": ANGLE_K,
+                                              "ANGLE_JOINTS": [("hip", "knee", "ankle")[j] for j in ANGLE_JOINTS],
                                               "footsteps": FOOTSTEPS, "skip": SKIP,
                                               "gains": asdict(gains),
                                               "feedforward_double_support": "load",
