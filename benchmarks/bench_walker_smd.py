@@ -11,6 +11,10 @@ walker's SMD of the body's mass (:mod:`bridgewalk_env.analysis.interaction`). Pr
 the empty bridge and Shahabpoor, Pavić & Racić (2016): 2.75-3.0 Hz, ζ 27.5-30 %.
 
     python benchmarks/bench_walker_smd.py [--gait normal] [--amplitude 5e-4] [--json]
+                                          [--plan GAIT.json] [--gains TUNE.json]
+
+``--plan`` walks a gait file instead of the shipped plan of ``--gait``, ``--gains`` a gains
+tuner's record (its ``gains_full``) instead of the shipped gains (candidates before shipping).
 """
 
 from __future__ import annotations
@@ -25,6 +29,10 @@ import numpy as np
 from bridgewalk_env.analysis.interaction import coupled_poles, fit_damped_sinusoid, identify_smd
 from bridgewalk_env.bridge.compliance import nominal_bridge, scaled
 from bridgewalk_env.bridge.response import deck_rows
+from bridgewalk_env.config import from_mapping
+from bridgewalk_env.control.baseline import BaselineGains
+from bridgewalk_env.gait.library import load_gait
+from bridgewalk_env.io import read_json
 from bridgewalk_env.sim.simulator import WalkSimulator
 
 F1 = (2.7, 4.5, 5.0, 8.0)
@@ -32,11 +40,11 @@ F1 = (2.7, 4.5, 5.0, 8.0)
 PEOPLE_F, PEOPLE_ZETA = 2.875, 0.2875
 
 
-def decay(gait: str, f1: float, amplitude: float, lead: float, window: float, ctrl_dt: float) -> dict:
+def decay(gait, f1: float, amplitude: float, lead: float, window: float, ctrl_dt: float, gains=None) -> dict:
     bridge = scaled(nominal_bridge(), first_frequency=f1)
     x_mid = bridge.deck_x0 + 0.5 * bridge.span
     phi_mid = float(deck_rows(bridge, x_mid)[0][0])
-    sim = WalkSimulator(gait, bridge=bridge, ctrl_dt=ctrl_dt)
+    sim = WalkSimulator(gait, bridge=bridge, ctrl_dt=ctrl_dt, gains=gains)
     sim.reset()
     while sim.q[0] < x_mid - lead:
         if not sim.step():
@@ -68,8 +76,15 @@ def main() -> None:
     p.add_argument("--window", type=float, default=1.2, help="decay recorded for this long, s")
     p.add_argument("--ctrl-dt", type=float, default=0.002, help="record step, s")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--plan", help="a gait file walked instead of --gait's shipped plan")
+    p.add_argument("--gains", help="a gains tuner's record (JSON with gains_full) instead of the shipped gains")
     a = p.parse_args()
-    rows = [decay(a.gait, f, a.amplitude, a.lead, a.window, a.ctrl_dt) for f in F1]
+    walked, gains = a.gait, None
+    if a.plan:
+        walked = load_gait(a.plan)
+    if a.gains:
+        gains = from_mapping(BaselineGains, read_json(a.gains, "gains record")["gains_full"], "gains")
+    rows = [decay(walked, f, a.amplitude, a.lead, a.window, a.ctrl_dt, gains) for f in F1]
     mass = rows[0]["walker_mass"]
     smd = identify_smd(np.array([r["pole"] for r in rows]), [r["omega1"] for r in rows], [r["zeta1"] for r in rows],
                        [r["phi"] for r in rows], mass)
@@ -82,7 +97,7 @@ def main() -> None:
         print(json.dumps({"bridges": [{k: v for k, v in r.items() if k != "pole"} for r in rows],
                           "smd": smd.to_dict()}, indent=2))
         return
-    print(f"walker: {a.gait}, mass {mass:.1f} kg, kick amplitude {a.amplitude * 1e3:.2f} mm at midspan")
+    print(f"walker: {a.plan or a.gait}{' with gains ' + a.gains if a.gains else ''}, mass {mass:.1f} kg, kick amplitude {a.amplitude * 1e3:.2f} mm at midspan")
     print(f"{'empty f1 (Hz)':>14} {'zeta1':>7} {'with walker f (Hz)':>19} {'zeta':>7} {'fit rms/A':>10} "
           f"{'people-SMD f (Hz)':>18} {'zeta':>7}")
     for r in rows:

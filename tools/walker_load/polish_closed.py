@@ -16,7 +16,8 @@ PYTHONPATH=$PWD python tools/walker_load/polish_closed.py START.json OUT.json MA
 (GAINS.json: a tune record whose gains_full are walked, default the shipped normal gains; the
 feed-forward is always the squeeze-free one; KEY=VALUE: CostWeights overrides.)
 Environment: W_SHAPE (15), W_MAXIMA (0.5), W_DLF (0; on Σ max(0, DLF2..4 − 0.1)), FALL (100), JR (3),
-FOOTSTEPS (12 walked, the first 4 not judged), W_ANGLES (0) and ANGLE_K (1.5): the term
+FOOTSTEPS (12 walked, the first 4 not judged), W_AP (0): (W_AP * ap_deviation)^2, the closed
+loop's horizontal force against people's (Fukuchi 2018, as the plan's ``grf_ap``), W_ANGLES (0) and ANGLE_K (1.5): the term
 (W_ANGLES * e)^2 with e the RMS over the closed loop's mean stride (Fukuchi's percentages)
 and the three joints of max(0, |ψ − mean| / SD − ANGLE_K) — the walked angles, not the plan's
 (``angles`` in J judges the plan against ± 1 SD); ANGLE_JOINTS (hip,knee,ankle) limits it.
@@ -47,6 +48,7 @@ FALL = float(os.environ.get("FALL", "100"))
 W_DLF = float(os.environ.get("W_DLF", "0"))
 FOOTSTEPS, SKIP = int(os.environ.get("FOOTSTEPS", "12")), 4
 W_ANGLES = float(os.environ.get("W_ANGLES", "0"))
+W_AP = float(os.environ.get("W_AP", "0"))
 ANGLE_K = float(os.environ.get("ANGLE_K", "1.5"))
 ANGLE_JOINTS = [("hip", "knee", "ankle").index(j) for j in os.environ.get("ANGLE_JOINTS", "hip,knee,ankle").split(",")]
 
@@ -76,8 +78,10 @@ def closed_loop(plan, body, gains, normative):
     n = int(round((FOOTSTEPS - SKIP - 1) * plan.step_time / sim.ctrl_dt))
     t, q, g = tr["t"][k0:k0 + n + 1], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n]  # per foot (n, 2, 2)
     m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
-                           reference=(normative.stance_percent, normative.force_mean))
+                           reference=(normative.stance_percent, normative.force_mean),
+                           reference_ap=(normative.fx_stance_percent, normative.fx_mean))
     term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
+    term += (W_AP * m["ap_deviation"]) ** 2 if W_AP > 0 else 0.0
     if W_ANGLES > 0:
         k1 = int(round(SKIP * plan.step_time / sim.ctrl_dt))
         e, cov = angle_excess(tr["t"][k1:], tr["q"][k1:], tr["grf"][k1:], body.weight, normative)
@@ -137,7 +141,7 @@ def main():
                    "terms_optimised": {k: float(v) for k, v in terms.items()}, "weights": asdict(weights),
                    "polish": {"method": "Powell", "evaluations": int(res.nfev), "start": start,
                               "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "W_DLF": W_DLF, "FALL": FALL,
-                                              "W_ANGLES": W_ANGLES, "ANGLE_K": ANGLE_K,
+                                              "W_ANGLES": W_ANGLES, "ANGLE_K": ANGLE_K, "W_AP": W_AP,
                                               "ANGLE_JOINTS": [("hip", "knee", "ankle")[j] for j in ANGLE_JOINTS],
                                               "footsteps": FOOTSTEPS, "skip": SKIP,
                                               "gains": asdict(gains),
