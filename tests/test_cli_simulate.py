@@ -6,6 +6,8 @@ import re
 import numpy as np
 import pytest
 
+from bridgewalk_env.gait.family import GaitFamily
+
 from bridgewalk_env.cli import main
 from bridgewalk_env.config import default_config_path
 
@@ -59,7 +61,8 @@ def test_simulate_walks_a_pedestrian_and_reports_it(capsys):
     assert ped["mass"] == 90.0 and ped["height"] == 1.7
     assert summary["cadence"] / 60 == pytest.approx(ped["pace"], rel=0.03)
     code, out, _ = run(capsys, "simulate", "--steps", "2", "--json")
-    assert json.loads(out)["pedestrian"] == {"mass": 75.0, "height": 1.8, "pace": pytest.approx(1.78, abs=0.01)}
+    ref = next(a.walked_pace for a in GaitFamily.load("normal").anchors if a.plan == "normal")
+    assert json.loads(out)["pedestrian"] == {"mass": 75.0, "height": 1.8, "pace": pytest.approx(ref, abs=1e-9)}
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -20,7 +20,22 @@
 # --popsize 8 --seed 4 --starts 3 --workers -1` from the previous plan's gains (robustness
 # 0.732, 783 s on two cores).
 normal:
-  # walker-load branch: gains tune_q8_split1 for plan q9 (robustness 0.400 -> 0.603), the feed-forward without the double-support squeeze
+  # knee-band: gains tune_knee_k5 (tools/walker_load/tune_bounded.py, plan knee_k5, kp_knee 150-500,
+  # kd_knee 2-40, seed 1, robustness 0.592 -> 0.726) for plan knee_b2, the feed-forward without the
+  # double-support squeeze (tools/walker_load/README.md, "The knee band")
+  feedforward_from: 3
+  feedforward_double_support: load
+  kp: {hip: 1721.7357342732057, knee: 406.9625666158397, ankle: 620.7455115613071}   # N m/rad
+  kd: {hip: 116.36702673784364, knee: 11.784544852300545, ankle: 50.47208140291609}  # N m s/rad
+  torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
+  balance:
+    torso_kp: 1285.5032396535403         # N m/rad
+    torso_kd: 76.4186841275574           # N m s/rad
+    swing_velocity_gain: 0.0059541610251395705  # rad per m/s
+    double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
+normal_q9:
+  # the gains the normal family's anchors a165, a201 and a223 were built with and are walked with
+  # (gait/data/family.json), and the q9 walker's: walker-load branch, gains tune_q8_split1 for plan q9 (robustness 0.400 -> 0.603), the feed-forward without the double-support squeeze
   feedforward_from: 3
   feedforward_double_support: load
   kp: {hip: 1497.1029, knee: 464.3873, ankle: 772.8570}   # N m/rad

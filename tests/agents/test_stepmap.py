@@ -62,7 +62,7 @@ def test_baseline_map_is_computed_at_the_plans_stride(baseline_result):
     assert all(abs(p["steps"] - planned) <= 0.03 * planned for p in r["per_stride"]), (r["per_stride"], planned)
 
 
-def test_baseline_map_is_stable(baseline_result):  # q9: 0.64 (the walker with the ripple: 1.16, an xfail)
+def test_baseline_map_is_stable(baseline_result):  # knee-band walker 0.34 (q9: 0.64; the walker with the ripple: 1.16)
     assert baseline_result["max_modulus"] < 1.0
 
 
@@ -85,15 +85,18 @@ def test_result_is_deterministic_and_json(baseline_result):
 
 
 def test_speed_feedback_moves_the_multiplier_both_ways(baseline_result):
-    """An ankle residual on the speed error, one sign and the other: the multiplier moves to either
-    side of the baseline's (q9: gain -3 -> 0.45, +3 -> 1.10 against 0.64; the walker with the
-    ripple went unstable with gain -1), so the map sees the controller through its observation."""
-    lo, hi = (controller_floquet(_speed_feedback(g), n_strides=2, check=False, decay=False) for g in (-3.0, 3.0))
+    """An ankle residual on the speed error, one sign and the other: the map sees the controller
+    through its observation. For the knee-band walker (baseline 0.34, walking 0.975 m/s) a
+    negative gain contracts the map further (measured: gain -3 -> 0.30, -6 -> 0.18, -10 -> 0.09)
+    and a positive one topples it (gain +1: falls within the settling strides; q9: -3 -> 0.45,
+    +3 -> 1.10 against 0.64)."""
+    lo = controller_floquet(_speed_feedback(-6.0), n_strides=2, check=False, decay=False)
     json.dumps(lo, allow_nan=False)
     assert lo["obs_memory"] and len(lo["coordinates"]) == 26
-    assert lo["status"] == hi["status"] == "ok"
-    assert lo["max_modulus"] < baseline_result["max_modulus"] - 0.05
-    assert hi["max_modulus"] > max(1.0, baseline_result["max_modulus"] + 0.05)
+    assert lo["status"] == "ok"
+    assert lo["max_modulus"] < baseline_result["max_modulus"] - 0.1
+    hi = controller_floquet(_speed_feedback(1.0), n_strides=2, check=False, decay=False)
+    assert hi["status"] == "fell" and hi["max_modulus"] is None
 
 
 def test_a_falling_controller_is_reported():

@@ -88,11 +88,13 @@ def test_perturbed_start_is_the_simulators_seeded_start():
 
 
 def test_reward_is_the_sum_of_its_terms_and_alive_is_zero_on_terminal_steps():
+    """Random residuals at c = 12 for 1700 steps: the knee-band baseline walks through them and
+    crosses (terminal with success at step 1601; the baseline before fell within 1500 steps)."""
     env = BridgeWalkEnv()
     env.reset(seed=9, options={"compliance": 12.0})
     rng = np.random.default_rng(1)
     terminal = 0
-    for _ in range(1500):
+    for _ in range(1700):
         _, reward, terminated, _, info = env.step(rng.uniform(-1, 1, 6).astype(np.float32))
         terms = [info[f"reward_{n}"] for n in VK.TERMS]
         assert reward == pytest.approx(sum(terms), rel=0, abs=1e-12)

@@ -1,8 +1,7 @@
-"""Issue 15's acceptance on the knee-band candidate normal walker: its closed-loop load is a person's.
+"""Issue 15's acceptance on the shipped normal walker: its closed-loop load is a person's.
 
-The candidate (``tools/walker_load/knee_b2.json`` walked with the gains of
-``tune_knee_k5.json``; docs/gait.md, "Status": not yet shipped, the shipped q9 walker is outside
-the knee band) with its baseline, rigid ground, the nominal start, 30 footsteps, 10-ms
+The normal gait (plan ``knee_b2``, gains ``tune_knee_k5``: docs/gait.md, "Status") with its
+baseline, rigid ground, the nominal start, 30 footsteps, 10-ms
 means, the first 4 footsteps left out (``gait.load.gait_load``): every measure inside the
 band of ``gait.load.PERSON_BANDS`` (stance and double support, the per-foot M-shape and its
 local maxima, the mean and the harmonics of the total force, the torso bob, the hip, knee and
@@ -11,29 +10,20 @@ ankle inside Fukuchi's mean ± 2 SD over ≥ 90 % of the stride), the footstep a
 sources are in ``docs/gait.md``; ``tools/walker_load/accept.py`` prints the same measures.
 """
 
-from pathlib import Path
-
 import pytest
 
-from bridgewalk_env.config import from_mapping
-from bridgewalk_env.control.baseline import BaselineGains
-from bridgewalk_env.gait.library import load_gait
 from bridgewalk_env.gait.load import gait_load, person_deficits, person_measures
 from bridgewalk_env.gait.normative import load_normative
-from bridgewalk_env.io import read_json
 from bridgewalk_env.sim.simulator import WalkSimulator
 
-TOOLS = Path(__file__).resolve().parents[2] / "tools" / "walker_load"
 
-
-def _candidate() -> WalkSimulator:
-    gains = from_mapping(BaselineGains, read_json(TOOLS / "tune_knee_k5.json", "gains record")["gains_full"], "gains")
-    return WalkSimulator(load_gait(TOOLS / "knee_b2.json"), gains=gains, ctrl_dt=0.01)
+def _shipped() -> WalkSimulator:
+    return WalkSimulator("normal", ctrl_dt=0.01)
 
 
 @pytest.fixture(scope="module")
 def normal():
-    sim = _candidate()
+    sim = _shipped()
     sim.reset()
     return sim, sim.run(30, record=True)
 
@@ -50,7 +40,7 @@ def test_the_nominal_walk_loads_the_ground_like_a_person(normal):
 
 
 def test_perturbed_starts_walk_on():
-    sim = _candidate()
+    sim = _shipped()
     done = 0
     for seed in range(20):
         sim.reset(seed=seed, perturb=True)
