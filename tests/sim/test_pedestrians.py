@@ -32,10 +32,8 @@ def _walk(sim, steps=FOOTSTEPS):
 def test_a_geometrically_scaled_walker_walks_the_scaled_gait_to_the_same_dimensionless_trajectory():
     """Alexander & Jayes 1983: lengths λ, times √λ, forces μ, torques μλ. Body, heel pad, plan,
     gains and time step all scaled; the trajectory in units of (H, √(H/g), m g) is the
-    reference's to round-off, but for one substep at t = 0.064 s where the two part by 1.5e-6
-    (measured for the knee-band walker: 7e-6 after 12 footsteps, 1.8e-5 after 30; q9 kept 1e-7
-    and 3e-7; the event is not a contact point's landing or lift-off nor the legs' role switch
-    in double support — its cause is not found). The pace agrees to 1e-13."""
+    reference's to round-off (the contact's Newton tolerance; a loaded-point threshold of the
+    feed-forward fixed in N instead of body weights made it 1.8e-5)."""
     s = Similarity(mass_ratio=1.3, length_ratio=1.1)
     ref_body = HumanBody.default()
     body = HumanBody(s.config(ref_body.config))
@@ -46,8 +44,8 @@ def test_a_geometrically_scaled_walker_walks_the_scaled_gait_to_the_same_dimensi
     n = min(len(tr["q"]), len(tr2["q"]))
     q = tr2["q"][:n].copy()
     q[:, :2] /= s.length
-    assert np.abs(q - tr["q"][:n]).max() < 1e-5
-    assert np.abs(tr2["grf"][:n] / body.weight - tr["grf"][:n] / ref_body.weight).max() < 1e-5
+    assert np.abs(q - tr["q"][:n]).max() < 1e-6
+    assert np.abs(tr2["grf"][:n] / body.weight - tr["grf"][:n] / ref_body.weight).max() < 1e-6
     assert np.abs(tr2["u"][:n] / s.torque - tr["u"][:n]).max() < 1e-3  # N·m of the reference
     assert walked_pace(out) * s.time == pytest.approx(walked_pace(ref), rel=1e-9)
     assert out["step_length_mean"] / s.length == pytest.approx(ref["step_length_mean"], rel=1e-6)
@@ -83,18 +81,25 @@ def reference_walk():
 
 @pytest.mark.parametrize("mass, height", [(50.0, 1.55), (120.0, 1.95), (120.0, 1.50), (45.0, 2.00)])
 def test_pedestrians_of_other_sizes_walk_at_the_familys_pace(mass, height, reference_walk):
-    """At the reference's Froude pace a pedestrian walks the scaled shipped gait, but on the
-    reference's 1-ms physics step (not scaled by √λ: walkers on one bridge share it), and the
-    walk's pace depends on that step (the knee-band walker: 107.6 /min at 1 ms, 111.3 at 0.5;
-    q9 106.9 / 107.1): measured 1.0 and 1.3 % under the asked pace at 1.55 and 1.50 m, within
-    0.5 % for the tall ones (q9: all within 0.5 %). The family promises ± 3 % (issue 16)."""
-    sim = WalkSimulator("normal", pedestrian={"mass": mass, "height": height})
+    """At the reference's Froude pace a pedestrian walks the scaled shipped gait: on a physics
+    step scaled by √λ too, exactly the asked pace and the scaled step; on the shared 1-ms step
+    (walkers on one bridge share it) the walk moves with the step's size (the knee-band walker:
+    107.6 /min at 1 ms, 111.3 at 0.5 ms; q9 106.9 / 107.1): measured 1.0 and 1.3 % under the
+    asked pace and 1.2-1.6 % shorter steps at 1.55 and 1.50 m, within 0.5 % for the tall ones
+    (q9: all within 0.5 %). The family promises ± 3 % (issue 16)."""
+    ped = {"mass": mass, "height": height}
+    sim = WalkSimulator("normal", pedestrian=ped)
     out, _ = _walk(sim, 30)
     pace = sim.pedestrian.pace
     assert walked_pace(out) == pytest.approx(pace, rel=0.02)
     assert sim.body.config.body_mass == mass
     # the step length scales with the height at equal Froude pace
-    assert out["step_length_mean"] / height == pytest.approx(reference_walk["step_length_mean"] / 1.80, rel=0.01)
+    ref_step = reference_walk["step_length_mean"] / 1.80
+    assert out["step_length_mean"] / height == pytest.approx(ref_step, rel=0.02)
+    dt = DEFAULT_DT * np.sqrt(height / 1.80)
+    similar, _ = _walk(WalkSimulator("normal", pedestrian=ped, dt=dt, ctrl_dt=DEFAULT_CTRL_DT * dt / DEFAULT_DT), 30)
+    assert walked_pace(similar) == pytest.approx(pace, rel=1e-9)
+    assert similar["step_length_mean"] / height == pytest.approx(ref_step, rel=1e-9)
 
 
 def test_a_pedestrian_crosses_the_nominal_bridge():
