@@ -4,7 +4,7 @@ total_timesteps: null
 n_envs: null
 seed: 4
 device: cpu
-log_dir: runs
+log_dir: /work/runs_knee
 overrides: {}
 progress_bar: false
 verbose: 0
