@@ -139,9 +139,10 @@ controller whose success rate sits just above the 90 % threshold on the stiff br
 (19 of 20 episodes) has such a wide interval: 20 episodes cannot tell 95 % from 90 %.
 
 **Status.** PPO: the five shipped seeds, `pretrained/ppo_s0` … `pretrained/ppo_s4`
-(`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the normal walker
-without the ripple of 2026-12-18, plan q9; seed 0 is the default run), evaluated by
-`python evaluate.py`. SAC: five seeds on the same walker (`python train.py --algo sac --seeds
+(`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the knee-band
+normal walker of 2026-12-18, plan knee_b2; seed 0 is the default run), evaluated by
+`python evaluate.py`. SAC and TD3 are still the q9 walker's (to be re-run on the knee-band
+walker before these rows compare like with like): SAC five seeds (`python train.py --algo sac --seeds
 0 1 2 3 4 --ray`, default budget, 2026-12-18; the run directories are not shipped: ~1 GB
 each with the replay buffer), evaluated by `python evaluate.py --runs runs/sac_s* --out
 results/sac` (its own baseline row repeats the shipped report's). TD3: five seeds the same way
