@@ -7,7 +7,8 @@ band of ``gait.load.PERSON_BANDS`` (stance and double support, the per-foot M-sh
 local maxima, the mean and the harmonics of the total force, the torso bob, the hip, knee and
 ankle inside Fukuchi's mean ± 2 SD over ≥ 90 % of the stride), the footstep at the paper's
 0.55 m ± 5 %, and ≥ 19 of 20 perturbed starts walking 30 footsteps. The bands and their
-sources are in ``docs/gait.md``; ``tools/walker_load/accept.py`` prints the same measures.
+sources are in ``docs/gait.md``; ``tools/walker_load/accept_plan.py knee_b2.json tune_knee_k5.json``
+(FF_DS=load) prints the same measures.
 """
 
 import pytest
