@@ -46,6 +46,21 @@ normal_q9:
     torso_kd: 97.4617          # N m s/rad
     swing_velocity_gain: 0.1545 # rad per m/s
     double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
+normal_k155:
+  # the knee-band family's slow anchor normal_k155 (gait/data/family.json): tools/walker_load/tune_bounded.py
+  # for its source plan (PLAN=normal_k150_closed2, FF_DS=load, kp_knee 150-500, kd_knee 2-40, seed 0,
+  # 10 generations, 417 s on one core; robustness 0.060 -> 0.620 from the normal gains;
+  # tools/family/README.md, "The knee-band family")
+  feedforward_from: 3
+  feedforward_double_support: load
+  kp: {hip: 933.2674315717236, knee: 480.0235352337812, ankle: 82.17091675759877}   # N m/rad
+  kd: {hip: 95.80443992157345, knee: 29.169636339964708, ankle: 59.309043570712}    # N m s/rad
+  torque_limit: {hip: 250.0, knee: 250.0, ankle: 200.0}  # N m
+  balance:
+    torso_kp: 898.0214242796667          # N m/rad
+    torso_kd: 51.75242301389049          # N m s/rad
+    swing_velocity_gain: 0.343494473780376  # rad per m/s
+    double_support_lead: 0.2    # the leading leg takes the torso once it carries this share of the load
 legs_together:
   # walker-load branch: plan lt5, feed-forward from a steady stride; `tune_lt.sh 6` from tune_lt3's gains
   feedforward_from: 2

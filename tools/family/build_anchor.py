@@ -1,6 +1,9 @@
 """Build one gait-family anchor of the normal gait at a walked pace (reference body).
 
 PYTHONPATH=$PWD python tools/family/build_anchor.py PACE NAME [OUTDIR [SOURCE]]
+(environment GAINS: a gains tuner's record whose gains the closed-loop polishes and the
+acceptance walk, default the shipped normal gains; the other polish_closed.py variables,
+e.g. W_ANGLES and WALKED_PACE, pass through)
 
 The steps (each one's gait file and log in OUTDIR, default /work/family; the kept anchor is
 copied into bridgewalk_env/gait/data/ by hand after its acceptance is read):
@@ -36,14 +39,15 @@ def main():
     source = sys.argv[4] if len(sys.argv) > 4 else "normal"
     out.mkdir(parents=True, exist_ok=True)
     py = sys.executable
+    gains = [os.environ["GAINS"]] if os.environ.get("GAINS") else []
     w, p, c, d = (out / f"{name}_{s}.json" for s in ("warm", "polish", "closed1", "closed2"))
     run([py, "tools/family/warm_start.py", source, str(pace), str(w)], out / f"{name}_warm.log")
     run([py, "tools/walker_load/polish.py", str(w), str(p), "2000"], out / f"{name}_polish.log", JR="6")
-    run([py, "tools/walker_load/polish_closed.py", str(p), str(c), "900"], out / f"{name}_closed1.log",
+    run([py, "tools/walker_load/polish_closed.py", str(p), str(c), "900", *gains], out / f"{name}_closed1.log",
         W_DLF="50", W_MAXIMA="1", FOOTSTEPS="16")
-    run([py, "tools/walker_load/polish_closed.py", str(c), str(d), "900"], out / f"{name}_closed2.log",
+    run([py, "tools/walker_load/polish_closed.py", str(c), str(d), "900", *gains], out / f"{name}_closed2.log",
         W_DLF="50", W_MAXIMA="2", FOOTSTEPS="16")
-    run([py, "tools/walker_load/accept_plan.py", str(d)], out / f"{name}_accept.txt")
+    run([py, "tools/walker_load/accept_plan.py", str(d), *gains], out / f"{name}_accept.txt")
     print((out / f"{name}_accept.txt").read_text())
 
 

@@ -17,6 +17,9 @@ normative = load_normative()
 for pace in [float(a) for a in sys.argv[1:]]:
     sim = WalkSimulator("normal", pedestrian={"pace": pace})
     out = sim.run(30, record=True)
+    if out["steps_completed"] < 30:  # a fall: no load measures
+        print(f"asked {pace:.4f} fell after {out['steps_completed']} footsteps ({out.get('fall_reason')})", flush=True)
+        continue
     tr = out["trajectory"]
     rep = gait_load(tr["t"], tr["q"], tr["grf"], sim.body.weight, normative=normative)
     m, d = person_measures(rep), person_deficits(rep)
@@ -26,4 +29,4 @@ for pace in [float(a) for a in sys.argv[1:]]:
         ok += sim.run(30)["steps_completed"] >= 30
     outside = " ".join(f"{k}={float(m[k]):.3f}" for k in m if d[k] > 0) or "none"
     print(f"asked {pace:.4f} walked {walked_pace(out):.4f} footsteps {out['steps_completed']} perturbed {ok}/10 "
-          f"step {out['step_length_mean']:.3f}; outside people: {outside}")
+          f"step {out['step_length_mean']:.3f}; outside people: {outside}", flush=True)
