@@ -14,6 +14,11 @@ for pace f has the Froude pace f̂ = f √(H/g). Its plan is
    reference body), between the two anchors around f̂; within ``PACE_MARGIN`` beyond the
    first or last anchor, that anchor walked faster or slower by the ratio of the paces
    (:meth:`GaitPlan.scaled`'s ``pace_ratio``);
+   two neighbouring anchors with different gains are not mixed (a **gains switch**: two
+   working gain sets can fall when mixed — the knee-band family's slow gains and the shipped
+   ones fall at half and half on a plan each walks 20/20 — so such neighbours share a plan, or
+   nearly, and lie within ``2 PACE_MARGIN`` of each other): between them the nearer is walked
+   faster or slower by the ratio of the paces, as at the ends;
 2. scaled to the pedestrian's size by dynamic similarity (:class:`~bridgewalk_env.human.similarity.Similarity`:
    lengths ·λ, times ·√λ), which keeps f̂.
 
@@ -110,6 +115,12 @@ class GaitFamily:
         paces = [a.walked_pace for a in self.anchors]
         if any(not (p > 0 and math.isfinite(p)) for p in paces) or np.any(np.diff(paces) <= 0):
             raise ValueError(f"{source}: the anchors of {gait!r} must have ascending positive walked_pace, got {paces}")
+        for a, b in zip(self.anchors[:-1], self.anchors[1:]):
+            if a.gains != b.gains and b.walked_pace > a.walked_pace * (1.0 + 2.0 * PACE_MARGIN):
+                raise ValueError(
+                    f"{source}: neighbouring anchors {a.plan!r} and {b.plan!r} of {gait!r} have different gains "
+                    f"({a.gains!r}, {b.gains!r}) and walked paces {a.walked_pace:.4f} and {b.walked_pace:.4f} Hz, "
+                    f"more than 2 x PACE_MARGIN = {2 * PACE_MARGIN:g} apart (a gains switch is not interpolated)")
 
     @classmethod
     def load(cls, gait: str, path: str | Path | None = None) -> "GaitFamily":
@@ -146,7 +157,7 @@ class GaitFamily:
 
     def locate(self, pedestrian: Pedestrian) -> tuple[tuple[tuple[int, float], ...], float]:
         """Which anchors make the pedestrian's plan: ((anchor index, weight), …) and the pace
-        ratio applied on top (1 between anchors).
+        ratio applied on top (1 between anchors, but at a gains switch).
 
         Raises
         ------
@@ -171,6 +182,9 @@ class GaitFamily:
         if f >= fa[-1]:
             return ((len(fa) - 1, 1.0),), f / fa[-1]
         i = int(np.searchsorted(fa, f, side="right")) - 1
+        if self.anchors[i].gains != self.anchors[i + 1].gains:  # a gains switch: the nearer, time-scaled
+            j = i if f - fa[i] <= fa[i + 1] - f else i + 1
+            return ((j, 1.0),), f / fa[j]
         w = (f - fa[i]) / (fa[i + 1] - fa[i])
         return ((i, 1.0 - w), (i + 1, w)) if w > 0.0 else ((i, 1.0),), 1.0
 

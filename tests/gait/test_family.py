@@ -39,14 +39,36 @@ def test_locate_and_pace_range():
     f0, f1 = fam.anchors[0].walked_pace, fam.anchors[-1].walked_pace
     assert lo == pytest.approx(f0 * (1 - PACE_MARGIN)) and hi == pytest.approx(f1 * (1 + PACE_MARGIN))
     assert fam.pace_range(1.6)[0] == pytest.approx(lo * math.sqrt(1.8 / 1.6))
-    _, ratio = fam.locate(Pedestrian(pace=f1 * (1 + 0.5 * PACE_MARGIN)))
+    tall = math.sqrt(1.8 / 1.95)  # the top of the family at 1.80 m is beyond Pedestrian's 2.4 Hz
+    _, ratio = fam.locate(Pedestrian(height=1.95, pace=tall * f1 * (1 + 0.5 * PACE_MARGIN)))
     assert ratio == pytest.approx(1 + 0.5 * PACE_MARGIN)
     if len(fam.anchors) > 1:  # between two anchors: their weights, no time-scaling
         mid = 0.5 * (fam.anchors[0].walked_pace + fam.anchors[1].walked_pace)
         weights, ratio = fam.locate(Pedestrian(pace=mid))
         assert ratio == 1.0 and [i for i, _ in weights] == [0, 1] and weights[1][1] == pytest.approx(0.5)
     with pytest.raises(ValueError, match=r"at this height it walks \d\.\d{3}-\d\.\d{3} Hz"):
-        fam.locate(Pedestrian(pace=hi * 1.001))
+        fam.locate(Pedestrian(height=1.95, pace=tall * hi * 1.001))
+
+
+def test_a_gains_switch_is_not_mixed(tmp_path):
+    """Neighbouring anchors with different gains: the nearer walked faster or slower, never a mix;
+    a switch wider than 2 PACE_MARGIN is refused."""
+    fam = GaitFamily.load("normal")
+    switches = [i for i in range(len(fam.anchors) - 1) if fam.anchors[i].gains != fam.anchors[i + 1].gains]
+    for i in switches:
+        fa, fb = fam.anchors[i].walked_pace, fam.anchors[i + 1].walked_pace
+        for pace, j in ((fa + 0.3 * (fb - fa), i), (fa + 0.7 * (fb - fa), i + 1)):
+            weights, ratio = fam.locate(Pedestrian(pace=pace))
+            assert weights == ((j, 1.0),) and ratio == pytest.approx(pace / fam.anchors[j].walked_pace)
+    f0 = fam.anchors[0].walked_pace
+    path = tmp_path / "family.json"
+    path.write_text(json.dumps({"format": "bridgewalk-gait-family", "version": 1,
+                                "reference": {"mass": 75.0, "height": 1.8, "gravity": 9.81},
+                                "gaits": {"normal": {"anchors": [
+                                    {"plan": "normal", "gains": "normal", "walked_pace": f0},
+                                    {"plan": "normal", "gains": "normal_k155", "walked_pace": f0 * (1 + 2.5 * PACE_MARGIN)}]}}}))
+    with pytest.raises(ValueError, match="different gains"):
+        GaitFamily.load("normal", path)
 
 
 def _two_anchor_family(tmp_path):

@@ -113,8 +113,8 @@ def test_pedestrian_refusals():
         WalkSimulator("normal", body=HumanBody.default(), pedestrian={})
     with pytest.raises(ValueError, match="no body or gains"):
         WalkSimulator(load_gait("normal"), pedestrian={})
-    with pytest.raises(ValueError, match=r"pedestrian.pace 2\.3 Hz at height 1\.8 m is outside the normal gait family"):
-        WalkSimulator("normal", pedestrian={"pace": 2.3})
+    with pytest.raises(ValueError, match=r"pedestrian.pace 2\.38 Hz at height 2 m is outside the normal gait family"):
+        WalkSimulator("normal", pedestrian={"pace": 2.38, "height": 2.0})
     with pytest.raises(ValueError, match="pedestrian.height"):
         pedestrian_walker({"height": 2.2})
 
