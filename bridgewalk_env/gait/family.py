@@ -16,9 +16,8 @@ for pace f has the Froude pace f̂ = f √(H/g). Its plan is
    (:meth:`GaitPlan.scaled`'s ``pace_ratio``);
    two neighbouring anchors with different gains are not mixed (a **gains switch**: two
    working gain sets can fall when mixed — the knee-band family's slow gains and the shipped
-   ones fall at half and half on a plan each walks 20/20 — so such neighbours share a plan, or
-   nearly, and lie within ``2 PACE_MARGIN`` of each other): between them the nearer is walked
-   faster or slower by the ratio of the paces, as at the ends;
+   ones fall at half and half on a plan each walks 20/20): between them the nearer is walked
+   faster or slower by the ratio of the paces, as at the ends, by at most ``SWITCH_MARGIN``;
 2. scaled to the pedestrian's size by dynamic similarity (:class:`~bridgewalk_env.human.similarity.Similarity`:
    lengths ·λ, times ·√λ), which keeps f̂.
 
@@ -49,7 +48,7 @@ from ..io import read_json
 from .library import check_gait, load_gait
 from .spline import GaitPlan
 
-__all__ = ["Anchor", "GaitFamily", "FAMILY_FORMAT", "FAMILY_VERSION", "PACE_MARGIN", "family_path"]
+__all__ = ["Anchor", "GaitFamily", "FAMILY_FORMAT", "FAMILY_VERSION", "PACE_MARGIN", "SWITCH_MARGIN", "family_path"]
 
 FAMILY_FORMAT = "bridgewalk-gait-family"
 FAMILY_VERSION = 1
@@ -58,6 +57,12 @@ FAMILY_VERSION = 1
 #: 30 footsteps and 5/5 perturbed starts, but its force grows extra maxima beyond ±2 %:
 #: docs/pedestrians.md)
 PACE_MARGIN = 0.01
+#: how far an anchor next to a gains switch is time-scaled at most, as a fraction of the
+#: Froude pace: neighbours with different gains lie within 2 SWITCH_MARGIN (the shipped
+#: plan walked 0.981x and the slow gains' normal_k173 1.019x its pace, the midpoint of their
+#: switch: within 0.6 % of the asked pace, 10/10 perturbed starts each;
+#: tools/family/README.md)
+SWITCH_MARGIN = 0.02
 
 
 def family_path() -> Path:
@@ -116,11 +121,11 @@ class GaitFamily:
         if any(not (p > 0 and math.isfinite(p)) for p in paces) or np.any(np.diff(paces) <= 0):
             raise ValueError(f"{source}: the anchors of {gait!r} must have ascending positive walked_pace, got {paces}")
         for a, b in zip(self.anchors[:-1], self.anchors[1:]):
-            if a.gains != b.gains and b.walked_pace > a.walked_pace * (1.0 + 2.0 * PACE_MARGIN):
+            if a.gains != b.gains and b.walked_pace > a.walked_pace * (1.0 + 2.0 * SWITCH_MARGIN):
                 raise ValueError(
                     f"{source}: neighbouring anchors {a.plan!r} and {b.plan!r} of {gait!r} have different gains "
                     f"({a.gains!r}, {b.gains!r}) and walked paces {a.walked_pace:.4f} and {b.walked_pace:.4f} Hz, "
-                    f"more than 2 x PACE_MARGIN = {2 * PACE_MARGIN:g} apart (a gains switch is not interpolated)")
+                    f"more than 2 x SWITCH_MARGIN = {2 * SWITCH_MARGIN:g} apart (a gains switch is not interpolated)")
 
     @classmethod
     def load(cls, gait: str, path: str | Path | None = None) -> "GaitFamily":

@@ -9,7 +9,7 @@ import pytest
 
 from bridgewalk_env.control.baseline import interpolate_gains, load_baseline_gains
 from bridgewalk_env.gait import GAITS
-from bridgewalk_env.gait.family import PACE_MARGIN, Anchor, GaitFamily, _interpolate
+from bridgewalk_env.gait.family import PACE_MARGIN, SWITCH_MARGIN, Anchor, GaitFamily, _interpolate
 from bridgewalk_env.gait.library import check_foot_model, load_gait
 from bridgewalk_env.human import HumanBody
 from bridgewalk_env.human.pedestrian import Pedestrian
@@ -52,7 +52,7 @@ def test_locate_and_pace_range():
 
 def test_a_gains_switch_is_not_mixed(tmp_path):
     """Neighbouring anchors with different gains: the nearer walked faster or slower, never a mix;
-    a switch wider than 2 PACE_MARGIN is refused."""
+    a switch wider than 2 SWITCH_MARGIN is refused."""
     fam = GaitFamily.load("normal")
     switches = [i for i in range(len(fam.anchors) - 1) if fam.anchors[i].gains != fam.anchors[i + 1].gains]
     for i in switches:
@@ -66,7 +66,7 @@ def test_a_gains_switch_is_not_mixed(tmp_path):
                                 "reference": {"mass": 75.0, "height": 1.8, "gravity": 9.81},
                                 "gaits": {"normal": {"anchors": [
                                     {"plan": "normal", "gains": "normal", "walked_pace": f0},
-                                    {"plan": "normal", "gains": "normal_k155", "walked_pace": f0 * (1 + 2.5 * PACE_MARGIN)}]}}}))
+                                    {"plan": "normal", "gains": "normal_k155", "walked_pace": f0 * (1 + 2.5 * SWITCH_MARGIN)}]}}}))
     with pytest.raises(ValueError, match="different gains"):
         GaitFamily.load("normal", path)
 
