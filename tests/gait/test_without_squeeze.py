@@ -83,3 +83,22 @@ def test_the_table_option_and_the_closed_loop():
         dataclasses.replace(gains, feedforward_double_support="legs")
     with pytest.raises(ValueError, match="double_support"):
         feedforward_table(plan, body, DT, 1, "legs")
+
+
+def test_a_similar_walker_gets_the_similar_table():
+    """The loaded-point threshold scales with the body weight (1 N on the 75-kg reference): a
+    walker 1.3x heavier and 1.1x taller gets the reference's feed-forward table scaled by
+    m g L to round-off. The knee-band candidate plan (tools/walker_load/knee_b2.json) has toe
+    loads of 0.8-1 N in double support, where a fixed 1 N threshold made the tables differ by
+    0.14 N m (of the reference's)."""
+    from pathlib import Path
+
+    from bridgewalk_env.human.similarity import Similarity
+
+    s = Similarity(mass_ratio=1.3, length_ratio=1.1)
+    ref = HumanBody.default()
+    body = HumanBody(s.config(ref.config))
+    plan = load_gait(Path(__file__).resolve().parents[2] / "tools" / "walker_load" / "knee_b2.json")
+    table = feedforward_table(plan, ref, DT, 3, "load")
+    scaled = feedforward_table(plan.scaled(s), body, DT * s.time, 3, "load")
+    assert np.abs(scaled[:, :3] / s.torque - table[:, :3]).max() < 1e-8  # N m of the reference
