@@ -21,6 +21,11 @@ loop's horizontal force against people's (Fukuchi 2018, as the plan's ``grf_ap``
 (W_ANGLES * e)^2 with e the RMS over the closed loop's mean stride (Fukuchi's percentages)
 and the three joints of max(0, |ψ − mean| / SD − ANGLE_K) — the walked angles, not the plan's
 (``angles`` in J judges the plan against ± 1 SD); ANGLE_JOINTS (hip,knee,ankle) limits it.
+WALKED_PACE (0): 1 judges the closed loop's footsteps and harmonics at its walked footstep time
+(60 / cadence from its heel strikes) instead of the plan's: a candidate that walks a few per
+cent off its plan's pace has its DLFs fitted at the wrong frequency otherwise (a 2.0-Hz family
+anchor walking 2.08 Hz read DLF2 < 0.10 here and 0.134 in ``gait_load``). The rounds so far ran
+with 0.
 """
 import json
 import os
@@ -49,6 +54,7 @@ W_DLF = float(os.environ.get("W_DLF", "0"))
 FOOTSTEPS, SKIP = int(os.environ.get("FOOTSTEPS", "12")), 4
 W_ANGLES = float(os.environ.get("W_ANGLES", "0"))
 W_AP = float(os.environ.get("W_AP", "0"))
+WALKED_PACE = os.environ.get("WALKED_PACE", "0") == "1"
 ANGLE_K = float(os.environ.get("ANGLE_K", "1.5"))
 ANGLE_JOINTS = [("hip", "knee", "ankle").index(j) for j in os.environ.get("ANGLE_JOINTS", "hip,knee,ankle").split(",")]
 
@@ -74,16 +80,17 @@ def closed_loop(plan, body, gains, normative):
     if out["steps_completed"] < FOOTSTEPS:
         return FALL, {"steps": float(out["steps_completed"])}
     tr = out["trajectory"]
-    k0 = int(round(SKIP * plan.step_time / sim.ctrl_dt))
-    n = int(round((FOOTSTEPS - SKIP - 1) * plan.step_time / sim.ctrl_dt))
+    step_time = 60.0 / out["cadence"] if WALKED_PACE else plan.step_time
+    k0 = int(round(SKIP * step_time / sim.ctrl_dt))
+    n = int(round((FOOTSTEPS - SKIP - 1) * step_time / sim.ctrl_dt))
     t, q, g = tr["t"][k0:k0 + n + 1], tr["q"][k0:k0 + n + 1], tr["grf"][k0:k0 + n]  # per foot (n, 2, 2)
-    m = plan_load_measures(t - t[0], q, g, body.weight, plan.step_time, FOOTSTEPS - SKIP - 1,
+    m = plan_load_measures(t - t[0], q, g, body.weight, step_time, FOOTSTEPS - SKIP - 1,
                            reference=(normative.stance_percent, normative.force_mean),
                            reference_ap=(normative.fx_stance_percent, normative.fx_mean))
     term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
     term += (W_AP * m["ap_deviation"]) ** 2 if W_AP > 0 else 0.0
     if W_ANGLES > 0:
-        k1 = int(round(SKIP * plan.step_time / sim.ctrl_dt))
+        k1 = int(round(SKIP * step_time / sim.ctrl_dt))
         e, cov = angle_excess(tr["t"][k1:], tr["q"][k1:], tr["grf"][k1:], body.weight, normative)
         term += (W_ANGLES * e) ** 2
         m = {**m, "angle_excess": e, **cov}
@@ -142,6 +149,7 @@ def main():
                    "polish": {"method": "Powell", "evaluations": int(res.nfev), "start": start,
                               "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "W_DLF": W_DLF, "FALL": FALL,
                                               "W_ANGLES": W_ANGLES, "ANGLE_K": ANGLE_K, "W_AP": W_AP,
+                                              "WALKED_PACE": WALKED_PACE,
                                               "ANGLE_JOINTS": [("hip", "knee", "ankle")[j] for j in ANGLE_JOINTS],
                                               "footsteps": FOOTSTEPS, "skip": SKIP,
                                               "gains": asdict(gains),
