@@ -26,7 +26,7 @@ from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
            "standing_height", "SUPPORT_MIN", "normative_angle_excess", "penetration_allowance", "without_squeeze",
-           "LOADED_POINT", "REFERENCE_WEIGHT"]
+           "LOADED_POINT", "REFERENCE_WEIGHT", "landing_phases"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -210,11 +210,35 @@ def plan_landings(plan: GaitPlan, body: HumanBody, dt: float = DEFAULT_DT) -> tu
     t = sim["t"][:-1]  # a landing at the start of the substep whose force first carries load
     feet = sim["grf"].reshape(-1, 2, 2, 2).sum(axis=2)  # (n, foot, Fx/Fy): heel + toe
     index, foot = detect_heel_strikes(t, feet, body.weight)
-    times = t[index[foot == 0]]
-    first = [float(s / plan.period) for s in times if s < plan.period]
-    second = [float(s / plan.period - 1.0) for s in times if plan.period <= s < 2 * plan.period]
-    seen = lambda phase: any(abs((phase - f + 0.5) % 1.0 - 0.5) < 0.05 for f in first)  # noqa: E731
-    return tuple(sorted(phase % 1.0 for phase in first + [p for p in second if not seen(p)]))
+    return landing_phases(t[index[foot == 0]], plan.period)
+
+
+def landing_phases(times, period: float, same: float = 0.05) -> tuple[float, ...]:
+    """Stride phases of a foot's landings at ``times`` (s) of a walk started at phase 0.
+
+    Each phase the first time the foot lands there, over the first two strides: a landing
+    within ``same`` of a stride (circularly) of one already taken is the same landing of a
+    later stride. A plan walked a little faster than its period under inverse dynamics lands
+    twice in its second stride's window (a 2.0-Hz family anchor of 2026-12-18: at 1.0067 and
+    1.989 strides, none in the first); both are one touchdown, not two.
+
+    Parameters
+    ----------
+    times : (k,) array
+        Landing times, s, ascending.
+    period : float
+        Stride period, s.
+    same : float
+        Phases closer than this (fraction of a stride) are the same landing.
+    """
+    kept: list[float] = []
+    for s in sorted(float(x) for x in times):
+        if s >= 2.0 * period:
+            break
+        phase = (s / period) % 1.0
+        if not any(abs((phase - k + 0.5) % 1.0 - 0.5) < same for k in kept):
+            kept.append(phase)
+    return tuple(sorted(kept))
 
 
 @dataclass(frozen=True)

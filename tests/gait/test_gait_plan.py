@@ -480,6 +480,23 @@ def test_template_hip_lead_moves_the_hip_ahead_of_the_feet(body, tmp_path):
         load_template("legs-together", bad)
 
 
+def test_landing_phases_count_a_landing_across_the_strides_wrap_once():
+    """A plan walked a little faster than its period lands twice in the second stride's window
+    (a 2.0-Hz family anchor of 2026-12-18: at 0.993 and 1.962 s of a 0.986-s stride, none in
+    the first; it got both as touchdowns and its walk counted 60 heel strikes in 30
+    footsteps): one touchdown, the first. The rest as before: the first stride's landings,
+    then a second-stride one only where the first shows none."""
+    from bridgewalk_env.gait.inverse_dynamics import landing_phases
+
+    T = 0.986
+    assert landing_phases([0.993, 1.962], T) == pytest.approx((0.993 / T - 1.0,))
+    assert landing_phases([0.964, 1.962], T) == pytest.approx((0.964 / T,))  # the first stride's
+    # two landings of one foot per stride (legs-together: landing and joining), and one only
+    # the second stride shows (near the start, unseen in the first); the third stride ignored
+    assert landing_phases([0.30, 0.80, T + 0.01, T + 0.30, 2 * T + 0.5], T) == pytest.approx(
+        (0.01 / T, 0.30 / T, 0.80 / T))
+
+
 @pytest.mark.parametrize("name", GAITS)
 def test_shipped_plans_keep_their_templates_swings(body, name):
     """Under inverse dynamics each foot of a shipped plan lifts off as often per stride as
