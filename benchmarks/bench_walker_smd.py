@@ -29,10 +29,8 @@ import numpy as np
 from bridgewalk_env.analysis.interaction import coupled_poles, fit_damped_sinusoid, identify_smd
 from bridgewalk_env.bridge.compliance import nominal_bridge, scaled
 from bridgewalk_env.bridge.response import deck_rows
-from bridgewalk_env.config import from_mapping
-from bridgewalk_env.control.baseline import BaselineGains
+from bridgewalk_env.control.baseline import load_tuned_gains
 from bridgewalk_env.gait.library import load_gait
-from bridgewalk_env.io import read_json
 from bridgewalk_env.sim.simulator import WalkSimulator
 
 F1 = (2.7, 4.5, 5.0, 8.0)
@@ -83,7 +81,7 @@ def main() -> None:
     if a.plan:
         walked = load_gait(a.plan)
     if a.gains:
-        gains = from_mapping(BaselineGains, read_json(a.gains, "gains record")["gains_full"], "gains")
+        gains = load_tuned_gains(a.gains)
     rows = [decay(walked, f, a.amplitude, a.lead, a.window, a.ctrl_dt, gains) for f in F1]
     mass = rows[0]["walker_mass"]
     smd = identify_smd(np.array([r["pole"] for r in rows]), [r["omega1"] for r in rows], [r["zeta1"] for r in rows],

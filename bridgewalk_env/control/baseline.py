@@ -44,8 +44,9 @@ import numpy as np
 
 from ..config import check_nonnegative, check_positive, check_range, default_config_path, from_mapping, load_yaml
 from ..human.similarity import Similarity
+from ..io import read_json
 
-__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains", "interpolate_gains",
+__all__ = ["JointGains", "BalanceGains", "BaselineGains", "load_baseline_gains", "load_tuned_gains", "interpolate_gains",
            "FEEDFORWARD_DOUBLE_SUPPORT"]
 
 
@@ -191,3 +192,11 @@ def load_baseline_gains(gait: str, path: str | Path | None = None) -> BaselineGa
     if key not in raw:
         raise ValueError(f"no baseline gains for gait {gait!r}; the file has {', '.join(raw)}")
     return from_mapping(BaselineGains, raw[key], f"baseline.{key}")
+
+
+def load_tuned_gains(path: str | Path) -> BaselineGains:
+    """The gains of a gains tuner's record (``bridgewalk gait tune --out``: its ``gains_full``)."""
+    record = read_json(path, "gains record")
+    if "gains_full" not in record:
+        raise ValueError(f"{path}: not a gains tuner's record (no 'gains_full')")
+    return from_mapping(BaselineGains, record["gains_full"], "gains")

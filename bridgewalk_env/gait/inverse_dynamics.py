@@ -26,7 +26,7 @@ from .spline import GaitPlan
 
 __all__ = ["inverse_dynamics", "initial_plan", "simulate_plan", "plan_landings", "footstep_cost", "CostWeights",
            "standing_height", "SUPPORT_MIN", "normative_angle_excess", "penetration_allowance", "without_squeeze",
-           "LOADED_POINT", "REFERENCE_WEIGHT", "landing_phases"]
+           "LOADED_POINT", "landing_phases"]
 
 
 def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[np.ndarray, np.ndarray]:
@@ -64,12 +64,16 @@ def inverse_dynamics(body: HumanBody, q, qd, psidd, point_forces=None) -> tuple[
 
 
 #: vertical force above which a contact point counts as loaded in :func:`without_squeeze`, N,
-#: on a body of REFERENCE_WEIGHT; in proportion to the weight on other bodies, so that
-#: dynamically similar walkers get similar feed-forward tables (a fixed 1 N made the table of a
-#: 1.3x heavier walker differ by 0.14 N m where a toe carried 0.8-1 N)
+#: on the default body (``HumanBody.default()``, 75 kg); in proportion to the weight on other
+#: bodies, so that dynamically similar walkers get similar feed-forward tables (a fixed 1 N made
+#: the table of a 1.3x heavier walker differ by 0.14 N m where a toe carried 0.8-1 N)
 LOADED_POINT = 1.0
-#: the 75-kg reference body's weight, N (75 kg x 9.81 m/s^2)
-REFERENCE_WEIGHT = 75.0 * 9.81
+
+
+@lru_cache(maxsize=1)
+def _default_weight() -> float:
+    """The default body's weight, N (read once)."""
+    return HumanBody.default().weight
 
 
 def without_squeeze(body: HumanBody, q, grf, u) -> tuple[np.ndarray, np.ndarray]:
@@ -109,7 +113,7 @@ def without_squeeze(body: HumanBody, q, grf, u) -> tuple[np.ndarray, np.ndarray]
     """
     q, grf, u = np.asarray(q, dtype=float), np.asarray(grf, dtype=float), np.asarray(u, dtype=float)
     out, f_out = u.copy(), grf.copy()
-    loaded = grf[:, :, 1] > LOADED_POINT * (body.weight / REFERENCE_WEIGHT)
+    loaded = grf[:, :, 1] > LOADED_POINT * (body.weight / _default_weight())
     both = (loaded[:, 0] | loaded[:, 1]) & (loaded[:, 2] | loaded[:, 3])
     rows = np.flatnonzero(both)
     jacobians = body.contact_point_jacobians_many(q[rows])  # (m, 4, 2, 9), one compiled call

@@ -349,8 +349,8 @@ def test_normal_template_flexes_the_knee_in_loading_response(body):
     assert hip.max() <= 35
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 open: on the 0.55-m footstep with people's bob the "
-                   "template lands on an 18-deg knee (docs/gait.md, 'The knee at a 0.55-m footstep')")
+@pytest.mark.xfail(strict=True, reason="issue 15 open: the template lands on an 18-deg knee (it puts "
+                   "people's mean angles, not their band, on the 0.55-m footstep: docs/gait.md, 'The knee band')")
 def test_normal_template_lands_on_a_nearly_straight_knee(body):
     """People land with the knee ≈ 0-5° flexed (Perry; Fukuchi 2018: 0.8 ± 3.4°)."""
     _, (_, knee, _) = _normal_template_angles(body)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bridgewalk_env.control.baseline import load_baseline_gains
-from bridgewalk_env.gait.inverse_dynamics import inverse_dynamics, simulate_plan, without_squeeze
+from bridgewalk_env.gait.inverse_dynamics import LOADED_POINT, inverse_dynamics, simulate_plan, without_squeeze
 from bridgewalk_env.gait.library import load_gait
 from bridgewalk_env.human import HumanBody
 from bridgewalk_env.human.body import CONTACT_POINTS
@@ -21,7 +21,7 @@ def run():
     sim = simulate_plan(plan, body, 4.0, DT)
     q, grf, u = sim["q"][:-1], sim["grf"], sim["u"]
     u2, f2 = without_squeeze(body, q, grf, u)
-    loaded = grf[:, :, 1] > 1.0
+    loaded = grf[:, :, 1] > LOADED_POINT  # the default body: 1 N
     both = (loaded[:, 0] | loaded[:, 1]) & (loaded[:, 2] | loaded[:, 3])
     return body, plan, sim, u2, f2, both
 
@@ -35,7 +35,7 @@ def test_single_support_is_left_as_it_is(run):
 def test_the_feet_no_longer_push_against_each_other(run):
     _, _, sim, _, f2, both = run
     grf, new = sim["grf"][both], f2[both]
-    loaded = grf[:, :, 1] > 1.0
+    loaded = grf[:, :, 1] > LOADED_POINT  # the default body: 1 N
     np.testing.assert_allclose(new.sum(1), grf.sum(1), rtol=0, atol=1e-8)  # the total force kept
     assert np.array_equal(new[~loaded], grf[~loaded])  # unloaded points untouched
     # the vertical forces hardly move (only the moment's small correction) and never pull

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bridgewalk_env.control.baseline import load_baseline_gains
-from bridgewalk_env.gait.library import load_gait
+from bridgewalk_env.gait.library import gait_path, load_gait
 from bridgewalk_env.gait.spline import GaitPlan
 from bridgewalk_env.sim.simulator import WalkSimulator
 
@@ -20,6 +20,21 @@ def test_bad_simulator_arguments():
         WalkSimulator("/nonexistent/skipping.json")
     with pytest.raises(ValueError, match="no baseline gains for gait 'skipping'"):
         load_baseline_gains("skipping")
+
+
+def test_a_tuned_gains_record_is_read_and_a_plan_file_is_not_one(tmp_path):
+    """``load_tuned_gains`` reads a tuner's record (its ``gains_full``) and refuses another file."""
+    import json
+    from dataclasses import asdict
+
+    from bridgewalk_env.control.baseline import load_tuned_gains
+
+    gains = load_baseline_gains("normal")
+    rec = tmp_path / "tune.json"
+    rec.write_text(json.dumps({"gains_full": asdict(gains)}))
+    assert load_tuned_gains(rec) == gains
+    with pytest.raises(ValueError, match="not a gains tuner's record"):
+        load_tuned_gains(gait_path("normal"))
 
 
 def test_plan_torso_must_be_a_yes_or_no(tmp_path):

@@ -8,27 +8,25 @@ band of ``gait.load.PERSON_BANDS`` (stance and double support, the per-foot M-sh
 local maxima, the mean and the harmonics of the total force, the torso bob, the hip, knee and
 ankle inside Fukuchi's mean ± 2 SD over ≥ 90 % of the stride), the footstep at the paper's
 0.55 m ± 5 %, and ≥ 19 of 20 perturbed starts walking 30 footsteps. The bands and their
-sources are in ``docs/gait.md``; ``tools/walker_load/accept.py`` prints the same measures.
+sources are in ``docs/gait.md``; ``tools/walker_load/accept_plan.py knee_b2.json tune_knee_k5.json``
+(FF_DS=load) prints the same measures.
 """
 
 from pathlib import Path
 
 import pytest
 
-from bridgewalk_env.config import from_mapping
-from bridgewalk_env.control.baseline import BaselineGains
+from bridgewalk_env.control.baseline import load_tuned_gains
 from bridgewalk_env.gait.library import load_gait
 from bridgewalk_env.gait.load import gait_load, person_deficits, person_measures
 from bridgewalk_env.gait.normative import load_normative
-from bridgewalk_env.io import read_json
 from bridgewalk_env.sim.simulator import WalkSimulator
 
 TOOLS = Path(__file__).resolve().parents[2] / "tools" / "walker_load"
 
 
 def _candidate() -> WalkSimulator:
-    gains = from_mapping(BaselineGains, read_json(TOOLS / "tune_knee_k5.json", "gains record")["gains_full"], "gains")
-    return WalkSimulator(load_gait(TOOLS / "knee_b2.json"), gains=gains, ctrl_dt=0.01)
+    return WalkSimulator(load_gait(TOOLS / "knee_b2.json"), gains=load_tuned_gains(TOOLS / "tune_knee_k5.json"), ctrl_dt=0.01)
 
 
 @pytest.fixture(scope="module")

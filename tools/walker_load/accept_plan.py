@@ -1,7 +1,7 @@
 """The normal gait's closed-loop acceptance measures (issue 15) for a gait file and gains.
 PYTHONPATH=$PWD python tools/walker_load/accept_plan.py GAIT.json [GAINS.json]   (env FF_DS=pads|load)
 (accept.py: the same for the shipped gait and gains.)"""
-import json, os, sys
+import os, sys
 from dataclasses import replace
 from bridgewalk_env.gait.load import gait_load, person_deficits, person_measures
 from bridgewalk_env.gait.normative import load_normative
@@ -24,12 +24,11 @@ def report(sim):
 
 
 if __name__ == "__main__":
-    from bridgewalk_env.config import from_mapping
-    from bridgewalk_env.control.baseline import BaselineGains, load_baseline_gains
+    from bridgewalk_env.control.baseline import load_baseline_gains, load_tuned_gains
     from bridgewalk_env.gait.library import load_gait
     from bridgewalk_env.sim.simulator import WalkSimulator
     plan = load_gait(sys.argv[1])
-    gains = load_baseline_gains("normal") if len(sys.argv) < 3 else from_mapping(BaselineGains, json.load(open(sys.argv[2]))["gains_full"], "gains")
+    gains = load_baseline_gains("normal") if len(sys.argv) < 3 else load_tuned_gains(sys.argv[2])
     if os.environ.get("FF_DS"):
         gains = replace(gains, feedforward_double_support=os.environ["FF_DS"])
     print("gait", sys.argv[1], "gains", sys.argv[2] if len(sys.argv) > 2 else "shipped normal", "feed-forward", gains.feedforward_double_support)

@@ -40,9 +40,11 @@ def band(pct, k):
     return out
 
 
-def leg(a, contact):
-    """(hip height above the ground, ankle behind the hip, foot pitch toes-up) for angles a."""
-    thigh = a[0] - TILT
+def leg(a, contact, tilt=None):
+    """(hip height above the ground, ankle behind the hip, foot pitch toes-up) for angles a
+    (hip, knee, ankle, rad) of a leg standing on ``contact`` ('heel' or 'toe'); ``tilt`` the
+    pelvis tilt (default TILT), rad."""
+    thigh = a[0] - (TILT if tilt is None else tilt)
     shank = thigh + a[1]
     foot = shank + a[2]
     dy = L1 * np.cos(thigh) + L2 * np.cos(shank)

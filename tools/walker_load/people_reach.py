@@ -7,32 +7,23 @@ heel 0.06 m behind, toe 0.15 m ahead; a planar torso: the thigh's world angle is
 angle less the pelvis's anterior tilt, PELVIS_TILT) and read, for each leg, the hip height
 above the ground and the horizontal hip-to-ankle distance, the leading foot on its heel and
 the trailing one on its toe. Usage: people_reach.py [PELVIS_TILT_DEG]"""
+import os
 import sys
+
 import numpy as np
-from bridgewalk_env.human import HumanBody
-from bridgewalk_env.gait.normative import load_normative
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from band_reach import NM as nm, leg as leg_geometry  # noqa: E402  (this folder's script: the leg's geometry)
 
 tilt = np.radians(float(sys.argv[1]) if len(sys.argv) > 1 else 11.0)  # Fukuchi/pipboy T05 pelvis tilt ≈ 9-11°
-body = HumanBody.default(); cfg = body.config
-l1, l2 = cfg.length("thigh"), cfg.length("shank")
-H = cfg.height; ah, heel, toe = 0.0389 * H, 0.0333 * H, 0.0833 * H
-nm = load_normative()
 
 
 def leg(pct, contact):
     """hip height above the ground and hip-to-ankle x (ankle behind the hip > 0) for the
     leg at pct % of its stride standing on ``contact`` ('heel' or 'toe')."""
-    hip, knee, ankle = (np.radians(np.interp(pct, nm.cycle_percent, nm.angle_mean[:, j])) for j in range(3))
-    thigh = hip - tilt                   # world angle of the thigh, forward of vertical > 0
-    shank = thigh + knee                 # project's knee: extension + (flexion negative)
-    foot = shank + ankle                 # foot pitch, toes up > 0 (flat when shank vertical, ankle 0)
-    dy = l1 * np.cos(thigh) + l2 * np.cos(shank)
-    dx = -(l1 * np.sin(thigh) + l2 * np.sin(shank))   # ankle behind the hip > 0
-    if contact == "heel":                # heel point at (-heel, -ah) in the foot frame
-        y_ankle = heel * np.sin(foot) + ah * np.cos(foot)
-    else:                                # toe point at (+toe, -ah)
-        y_ankle = -toe * np.sin(foot) + ah * np.cos(foot)
-    return dy + y_ankle, dx, np.degrees(foot), np.degrees(knee)
+    angles = [np.radians(np.interp(pct, nm.cycle_percent, nm.angle_mean[:, j])) for j in range(3)]
+    y, dx, foot = leg_geometry(angles, contact, tilt)
+    return y, dx, np.degrees(foot), np.degrees(angles[1])
 
 
 if __name__ == "__main__":

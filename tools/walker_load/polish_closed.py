@@ -36,16 +36,14 @@ from dataclasses import asdict, replace
 import numpy as np
 from scipy.optimize import minimize
 
-from bridgewalk_env.control.baseline import load_baseline_gains
+from bridgewalk_env.control.baseline import load_baseline_gains, load_tuned_gains
 from bridgewalk_env.gait.inverse_dynamics import CostWeights, footstep_cost, plan_landings
 from bridgewalk_env.gait.library import load_gait, save_gait
-from bridgewalk_env.gait.load import plan_load_measures, stride_angles, strides
+from bridgewalk_env.gait.load import band_coverage, plan_load_measures, stride_angles, strides
 from bridgewalk_env.gait.normative import load_normative
 from bridgewalk_env.gait.optimize import DESettings, _Objective, parameter_bounds
 from bridgewalk_env.human import HumanBody
 from bridgewalk_env.sim.simulator import WalkSimulator
-from bridgewalk_env.config import from_mapping
-from bridgewalk_env.control.baseline import BaselineGains
 
 W_SHAPE = float(os.environ.get("W_SHAPE", "15"))
 W_MAXIMA = float(os.environ.get("W_MAXIMA", "0.5"))
@@ -56,17 +54,18 @@ W_ANGLES = float(os.environ.get("W_ANGLES", "0"))
 W_AP = float(os.environ.get("W_AP", "0"))
 WALKED_PACE = os.environ.get("WALKED_PACE", "0") == "1"
 ANGLE_K = float(os.environ.get("ANGLE_K", "1.5"))
-ANGLE_JOINTS = [("hip", "knee", "ankle").index(j) for j in os.environ.get("ANGLE_JOINTS", "hip,knee,ankle").split(",")]
+JOINTS = ("hip", "knee", "ankle")
+ANGLE_JOINTS = [JOINTS.index(j) for j in os.environ.get("ANGLE_JOINTS", ",".join(JOINTS)).split(",")]
 
 
 def angle_excess(t, q, grf, weight, normative):
     """RMS of max(0, |ψ − mean| / SD − ANGLE_K) over the mean walked stride and ANGLE_JOINTS;
     also the coverage of mean ± 2 SD per joint."""
-    st = [s for s in strides(t, grf, weight)]
-    ang = np.degrees(stride_angles(t, q[:, 3:], st, normative.cycle_percent)).mean(axis=0)
+    ang = np.degrees(stride_angles(t, q[:, 3:], strides(t, grf, weight), normative.cycle_percent)).mean(axis=0)
     z = np.abs(ang - normative.angle_mean) / normative.angle_sd
     e = float(np.sqrt(np.mean(np.maximum(0.0, z[:, ANGLE_JOINTS] - ANGLE_K) ** 2)))
-    return e, {f"coverage_{n}": float(np.mean(z[:, j] <= 2.0)) for j, n in enumerate(("hip", "knee", "ankle"))}
+    return e, {f"coverage_{n}": band_coverage(ang[:, j], normative.angle_mean[:, j], normative.angle_sd[:, j])
+               for j, n in enumerate(JOINTS)}
 
 
 def closed_loop(plan, body, gains, normative):
@@ -90,8 +89,7 @@ def closed_loop(plan, body, gains, normative):
     term = (W_SHAPE * m["force_deviation"]) ** 2 + W_MAXIMA * m["extra_maxima"] + W_DLF * m["dlf_excess"]
     term += (W_AP * m["ap_deviation"]) ** 2 if W_AP > 0 else 0.0
     if W_ANGLES > 0:
-        k1 = int(round(SKIP * step_time / sim.ctrl_dt))
-        e, cov = angle_excess(tr["t"][k1:], tr["q"][k1:], tr["grf"][k1:], body.weight, normative)
+        e, cov = angle_excess(tr["t"][k0:], tr["q"][k0:], tr["grf"][k0:], body.weight, normative)
         term += (W_ANGLES * e) ** 2
         m = {**m, "angle_excess": e, **cov}
     return term, m
@@ -103,7 +101,7 @@ def main():
     body = HumanBody.default()
     gains = load_baseline_gains("normal")
     if rest and rest[0].endswith(".json"):
-        gains = from_mapping(BaselineGains, json.load(open(rest.pop(0)))["gains_full"], "gains")
+        gains = load_tuned_gains(rest.pop(0))
     gains = replace(gains, feedforward_double_support="load")
     plan0 = load_gait(start)
     rec = json.load(open(start))["optimisation"]
@@ -150,7 +148,7 @@ def main():
                               "closed_loop": {"W_SHAPE": W_SHAPE, "W_MAXIMA": W_MAXIMA, "W_DLF": W_DLF, "FALL": FALL,
                                               "W_ANGLES": W_ANGLES, "ANGLE_K": ANGLE_K, "W_AP": W_AP,
                                               "WALKED_PACE": WALKED_PACE,
-                                              "ANGLE_JOINTS": [("hip", "knee", "ankle")[j] for j in ANGLE_JOINTS],
+                                              "ANGLE_JOINTS": [JOINTS[j] for j in ANGLE_JOINTS],
                                               "footsteps": FOOTSTEPS, "skip": SKIP,
                                               "gains": asdict(gains),
                                               "feedforward_double_support": "load",
