@@ -68,7 +68,7 @@ def test_simulate_walks_a_pedestrian_and_reports_it(capsys):
 @pytest.mark.parametrize("argv, message", [
     (("--mass", "200"), r"pedestrian.mass \(kg\) must lie in \[45.0, 120.0\]"),
     (("--height", "nan"), "pedestrian.height"),
-    (("--pace", "2.35"), "outside the normal gait family: at this height it walks"),
+    (("--pace", "2.38", "--height", "2.0"), "outside the normal gait family: at this height it walks"),
     (("--gait", "stand", "--pace", "2.0"), "--pace needs a walking gait")])
 def test_simulate_refuses_a_bad_pedestrian(capsys, argv, message):
     code, _, err = run(capsys, "simulate", "--steps", "2", *argv)

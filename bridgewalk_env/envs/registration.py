@@ -33,9 +33,9 @@ MAX_EPISODE_STEPS = 3000
 LEGS_TOGETHER_MAX_EPISODE_STEPS = 4800
 #: the population id's time limit, derived the same way from its slowest walker: the
 #: family's slowest planned walk is a 1.50 m pedestrian at the bottom of its paces
-#: (1.79 Hz, 0.73 m/s), 14.6 m in 2005 steps; twice that, rounded up: 41 s. Tests check the
-#: slack against the family.
-POPULATION_MAX_EPISODE_STEPS = 4100
+#: (1.68 Hz, 0.63 m/s on the knee-band family), 14.6 m in 2309 steps; twice that, rounded
+#: up: 47 s. Tests check the slack against the family.
+POPULATION_MAX_EPISODE_STEPS = 4700
 
 #: f1 range of the engineering id, Hz: from the nominal 10 Hz deck down to 1.5 Hz, the
 #: range real footbridges have (Setra 2006 rates vertical resonance risk negligible above

@@ -194,7 +194,7 @@ def test_a_pedestrian_walks_the_env_and_is_reported():
 
 @pytest.mark.parametrize("ped, message", [({"mass": 300}, r"pedestrian.mass \(kg\) must lie in"),
                                           ({"weight": 80}, "unknown pedestrian key"),
-                                          ({"pace": 2.4}, "outside the normal gait family")])
+                                          ({"pace": 2.38, "height": 2.0}, "outside the normal gait family")])
 def test_bad_pedestrians_are_refused_at_make(ped, message):
     with pytest.raises(ValueError, match=message):
         gym.make("BridgeWalk-v0", pedestrian=ped)

@@ -3,8 +3,9 @@
 Run (each about a minute):
     bridgewalk experiment fig13 --gait normal --mass 55 --height 1.60 --out DIR/light
     bridgewalk experiment fig13 --gait normal --mass 110 --height 1.90 --out DIR/heavy
-    bridgewalk experiment fig13 --gait normal --pace 1.66 --out DIR/slow
-    bridgewalk experiment fig13 --gait normal --pace 2.0 --out DIR/fast
+    bridgewalk experiment fig13 --gait normal --pace 1.6 --out DIR/slow
+    bridgewalk experiment fig13 --gait normal --pace 2.2 --out DIR/fast
+    bridgewalk experiment fig13 --gait normal --mass 75 --height 1.80 --out DIR/reference
 then ``PYTHONPATH=$PWD python tools/family/fig13_pedestrians.py DIR OUT.json``: per run the
 pedestrian (its pace filled in), its planned pacing frequency, the critical compliance and
 its bracket, the first frequency there, and the grid points crossed and fallen.
