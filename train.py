@@ -3,7 +3,7 @@
 
 Examples
 --------
-python train.py --algo ppo                               # the default run (~9 min, 2 cores)
+python train.py --algo ppo                               # the default run (~7 min, 2 cores)
 python train.py --algo sac --total-timesteps 200000 --n-envs 8 learning_rate=1e-4
 python train.py --resume runs/ppo_1                      # continue a stopped or killed run
 python train.py --algo ppo --seeds 0 1 2 3 4             # the protocol: runs/ppo_s0 ... runs/ppo_s4

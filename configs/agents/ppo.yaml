@@ -5,7 +5,7 @@
 
 BridgeWalk-v0:
   n_envs: 16                       # walkers stepped in one compiled call
-  n_timesteps: !!float 1.5e6       # the default run: ~9 min on the 2-core development machine (pretrained/README.md);
+  n_timesteps: !!float 1.5e6       # the default run: ~7 min on the 2-core development machine (pretrained/README.md);
                                    # its best model (validation, at 3e5) is pretrained/ppo_s0/
   policy: MlpPolicy
   n_steps: 256                     # 4096 transitions per update (16 x 256 = 2.6 s of walking per env)
