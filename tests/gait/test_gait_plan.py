@@ -82,9 +82,11 @@ def test_template_puts_the_feet_on_the_ground(plan, body):
 
 
 @pytest.mark.parametrize("name", [pytest.param("normal", marks=pytest.mark.xfail(
-    strict=True, reason="issue 15 open: the heel-pad plan's ankle plantarflexes to -4.0 deg (range: -5 or more)")),
+    strict=True, reason="known (docs/gait.md, 'Status'): the shipped plan's ankle plantarflexes only to -4.0 deg "
+    "in push-off (range: -5 or more; people -11); the closed loop meets Fukuchi's band with no margin")),
     pytest.param("legs-together", marks=pytest.mark.xfail(
-        strict=True, reason="issue 15 open: the heel-pad step-to plan's hip extends to -2.7 deg (range: -3 or more)"))])
+        strict=True, reason="known: the heel-pad step-to plan's hip extends to -2.7 deg "
+        "(range: -3 or more)"))])
 def test_normative_joint_ranges(body, name):
     """Joint angles of the shipped plans lie in the normative ranges of slow walking (DATA.md)."""
     plan = load_gait(name)
@@ -349,8 +351,9 @@ def test_normal_template_flexes_the_knee_in_loading_response(body):
     assert hip.max() <= 35
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 open: the template lands on an 18-deg knee (it puts "
-                   "people's mean angles, not their band, on the 0.55-m footstep: docs/gait.md, 'The knee band')")
+@pytest.mark.xfail(strict=True, reason="known: the template lands on an 18-deg knee (it puts "
+                   "people's mean angles, not their band, on the 0.55-m footstep; the shipped plan was re-posed to the band "
+                   "instead: docs/gait.md, 'The knee band')")
 def test_normal_template_lands_on_a_nearly_straight_knee(body):
     """People land with the knee ≈ 0-5° flexed (Perry; Fukuchi 2018: 0.8 ± 3.4°)."""
     _, (_, knee, _) = _normal_template_angles(body)
