@@ -2,12 +2,16 @@
 
     python tools/engineering/beam_resonance.py [OUT.json]   (default: beside this script)
 
-The shipped 30 m beam (``configs/bridge/beam_30m.yaml``) is tuned to the walker's own pace
-on it: a first crossing at f1 = the plan's footstep rate gives the walked pace f_w (heel
-strikes per second on the deck), the second crossing is at f1 = f_w. Sétra's
-single-pedestrian moving force (``analysis.loads.simulate_crossing``, ``configs/loads/setra.yaml``:
-G (1 + Σ α_i sin(2π i f t − φ_i)), α1 = 0.4, at its own speed s·f_w) crosses the
-same bridge at f_w; its midspan peak is Sétra's figure. Both decks are assessed with
+The shipped 30 m beam (``configs/bridge/beam_30m.yaml``) is tuned to the walker's pacing
+frequency f_p: heel strikes per second of the shipped walker on rigid ground (its gait
+family's record), as a designer tunes f1 to a pedestrian's pace. The walker crosses it (its
+pace on the deck, which the deck's motion may change, is reported beside f_p; a fall is
+reported with its reason and place). Sétra's single-pedestrian moving force
+(``analysis.loads.simulate_crossing``, ``configs/loads/setra.yaml``: G (1 + Σ α_i sin(2π i f t
+− φ_i)), α1 = 0.4, at its own speed s·f_p) crosses the same bridge at f_p; its midspan peak
+is Sétra's figure. (Until 2026-12-18 f1 was the walker's pace on a first crossing at the
+plan's footstep rate; the knee-band walker's pace on the deck moves with f1 — 1.743 Hz at
+f1 = 1.818, 1.794 at f1 = 1.743 — so that recipe no longer lands on resonance.) Both decks are assessed with
 ``assess_deck`` (every retained mode). About 20 s. docs/loads.md quotes the result file
 (a test holds it to it).
 """
@@ -42,8 +46,7 @@ def walk(nominal, f1: float):
 
 def main(out: Path) -> dict:
     nominal = load_bridge(BRIDGE)
-    cr0, _, sim = walk(nominal, 1.0 / sim_step_time())
-    f_w = cr0.summary["cadence"] / 60.0
+    f_w = pacing_frequency()
     cr, deck, sim = walk(nominal, f_w)
     bridge = nominal.with_first_frequency(f_w)
     code = simulate_crossing(bridge, f_w)
@@ -54,7 +57,8 @@ def main(out: Path) -> dict:
         "bridge": str(Path(BRIDGE).name),
         "first_frequency_hz": f_w,
         "walker": {"crossed": cr.crossed, "pace_hz": cr.summary["cadence"] / 60.0, "speed": cr.summary["speed"],
-                   **{k: deck[k] for k in KEYS}},
+                   "fall_reason": cr.summary.get("fall_reason"), "x_final": cr.summary.get("x_final"),
+                   "time": cr.summary.get("time"), **{k: deck[k] for k in KEYS}},
         "setra_single_pedestrian": setra,
         "ratio_walker_to_setra": deck["peak_acceleration"] / setra["peak_acceleration"],
     }
@@ -62,10 +66,11 @@ def main(out: Path) -> dict:
     return result
 
 
-def sim_step_time() -> float:
-    from bridgewalk_env.gait.library import load_gait
+def pacing_frequency() -> float:
+    """The shipped walker's heel strikes per second on rigid ground, Hz (its family record)."""
+    from bridgewalk_env.gait.family import GaitFamily
 
-    return load_gait("normal").step_time
+    return GaitFamily.load("normal").reference_pace(1.80)
 
 
 if __name__ == "__main__":
