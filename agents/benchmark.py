@@ -141,11 +141,12 @@ controller whose success rate sits just above the 90 % threshold on the stiff br
 **Status.** PPO: the five shipped seeds, `pretrained/ppo_s0` … `pretrained/ppo_s4`
 (`python train.py --algo ppo --seeds 0 1 2 3 4 --ray`, default budget, on the knee-band
 normal walker of 2026-12-18, plan knee_b2; seed 0 is the default run), evaluated by
-`python evaluate.py`. SAC and TD3 are still the q9 walker's (to be re-run on the knee-band
-walker before these rows compare like with like): SAC five seeds (`python train.py --algo sac --seeds
-0 1 2 3 4 --ray`, default budget, 2026-12-18; the run directories are not shipped: ~1 GB
-each with the replay buffer), evaluated by `python evaluate.py --runs runs/sac_s* --out
-results/sac` (its own baseline row repeats the shipped report's). TD3: five seeds the same way
+`python evaluate.py`. SAC: five seeds on the knee-band walker (`python train.py --algo sac
+--seeds 0 1 2 3 4`, default budget, 2026-12-18: seeds 0–2 and 3–4 as two sequential runs side
+by side on the two cores; the run directories are not shipped: ~1 GB each with the replay
+buffer), evaluated by `python evaluate.py --runs runs/sac_s* --out results/sac` (its own
+baseline row repeats the shipped report's). TD3 is still the q9 walker's (to be re-run on the
+knee-band walker before its row compares like with like): five seeds the same way
 (`--algo td3`, 2026-12-18; seeds 0 and 1 were stopped at 0.9 M steps by the end of a session
 and resumed from that checkpoint with its replay buffer, `python train.py --resume runs/td3_sK`,
 so they are not bit-identical to an uninterrupted run), evaluated by `python evaluate.py
