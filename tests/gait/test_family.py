@@ -55,6 +55,7 @@ def test_a_gains_switch_is_not_mixed(tmp_path):
     a switch wider than 2 SWITCH_MARGIN is refused."""
     fam = GaitFamily.load("normal")
     switches = [i for i in range(len(fam.anchors) - 1) if fam.anchors[i].gains != fam.anchors[i + 1].gains]
+    assert switches  # the shipped family has one (the slow anchors' gains to the shipped ones)
     for i in switches:
         fa, fb = fam.anchors[i].walked_pace, fam.anchors[i + 1].walked_pace
         for pace, j in ((fa + 0.3 * (fb - fa), i), (fa + 0.7 * (fb - fa), i + 1)):

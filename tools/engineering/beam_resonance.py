@@ -70,7 +70,8 @@ def pacing_frequency() -> float:
     """The shipped walker's heel strikes per second on rigid ground, Hz (its family record)."""
     from bridgewalk_env.gait.family import GaitFamily
 
-    return GaitFamily.load("normal").reference_pace(1.80)
+    family = GaitFamily.load("normal")
+    return family.reference_pace(family.reference_height)
 
 
 if __name__ == "__main__":
